@@ -1,0 +1,56 @@
+# CFD-CPM: one build for everything. Parts can be switched off for a quick
+# core-only build:  cmake -S . -B build -DCFDCPM_WITH_LIGGGHTS=OFF -DCFDCPM_WITH_OPENFOAM=OFF
+cmake_minimum_required(VERSION 3.18)
+project(cfd-cpm VERSION 0.1.0 LANGUAGES C CXX)
+
+option(CFDCPM_WITH_LIGGGHTS "Build LIGGGHTS 3.8 with fix cpm compiled in" ON)
+option(CFDCPM_WITH_OPENFOAM "Build the OpenFOAM side (needs CFDCPM_WITH_LIGGGHTS)" ON)
+option(CFDCPM_BUILD_TESTS   "Build unit and integration tests" ON)
+option(CFDCPM_BUILD_BENCH   "Build the benchmarks in bench/" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # cpm-core goes into shared libraries
+
+# Heavy artefacts (patched LIGGGHTS tree and objects, OpenFOAM headers) live
+# outside the clone, keyed by version and patch hash.
+if(DEFINED ENV{CFDCPM_CACHE})
+  set(_cache_default "$ENV{CFDCPM_CACHE}")
+else()
+  set(_cache_default "$ENV{HOME}/.cache/cfd-cpm")
+endif()
+set(CFDCPM_CACHE_DIR "${_cache_default}" CACHE PATH "Cache for heavy third-party builds")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(CFDCPM_BUILD_TESTS)
+  enable_testing()
+endif()
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cpm-core/CMakeLists.txt")  # TEMP until cpm-core lands
+  add_subdirectory(cpm-core)
+endif()
+if(CFDCPM_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()
+if(CFDCPM_WITH_LIGGGHTS)
+  add_subdirectory(liggghts-fix-cpm)
+endif()
+if(CFDCPM_WITH_OPENFOAM)
+  if(NOT CFDCPM_WITH_LIGGGHTS)
+    message(FATAL_ERROR "CFDCPM_WITH_OPENFOAM needs CFDCPM_WITH_LIGGGHTS=ON (the solver links libliggghts)")
+  endif()
+  add_subdirectory(cfdem-cpm-models)
+endif()
+if(CFDCPM_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt")
+  add_subdirectory(tests)
+endif()

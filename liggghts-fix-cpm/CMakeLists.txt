@@ -1,0 +1,138 @@
+# LIGGGHTS 3.8.0 with the CFD-CPM styles compiled in.
+#
+# 1. scripts/prepare-liggghts-source.sh puts the patched source tree in the
+#    cache (CFDCPM_CACHE_DIR), keyed by source, patches and core build file.
+# 2. That tree's "core" (all of LIGGGHTS but the few files that see the style
+#    headers we extend) is configured and built in the cache, once per key.
+# 3. Here we generate style_fix.h & co. = LIGGGHTS' own list + our styles,
+#    compile the style-dependent LIGGGHTS files and our styles, and link
+#    libliggghts.so (for the coupled solver) and the `liggghts` executable.
+# A change in liggghts-fix-cpm/ therefore recompiles only our files and the
+# handful of LIGGGHTS files that include the changed headers.
+
+set(CFDCPM_LIGGGHTS_SOURCE "" CACHE PATH
+    "Existing LIGGGHTS-PUBLIC 3.8 tree (folder holding src/) to use instead of Debian's source package")
+
+set(_patch_dir "${CMAKE_CURRENT_SOURCE_DIR}/patches")
+set(_core_cmake "${CMAKE_CURRENT_SOURCE_DIR}/cmake/liggghts-core/CMakeLists.txt")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_core_cmake})
+file(GLOB _patches "${_patch_dir}/*.patch")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_patches})
+
+execute_process(
+  COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/prepare-liggghts-source.sh"
+          "${CFDCPM_CACHE_DIR}" "${_patch_dir}" "${_core_cmake}" "${CFDCPM_LIGGGHTS_SOURCE}"
+  OUTPUT_VARIABLE _prep_out RESULT_VARIABLE _prep_rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT _prep_rc EQUAL 0)
+  message(FATAL_ERROR "Preparing the LIGGGHTS source tree failed (see the [liggghts-prepare] lines above)")
+endif()
+string(REGEX REPLACE ".*\n" "" LIGGGHTS_PREPARED_DIR "${_prep_out}")
+message(STATUS "LIGGGHTS source tree: ${LIGGGHTS_PREPARED_DIR}")
+
+# Configure the core build in the cache once; later configures reuse it.
+set(_core_build "${LIGGGHTS_PREPARED_DIR}/build")
+if(NOT EXISTS "${_core_build}/liggghts-core-info.cmake")
+  message(STATUS "Configuring the LIGGGHTS core build in ${_core_build}")
+  set(_launcher)
+  if(CCACHE_PROGRAM)
+    set(_launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${CCACHE_PROGRAM} -DCMAKE_C_COMPILER_LAUNCHER=${CCACHE_PROGRAM})
+  endif()
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -S "${LIGGGHTS_PREPARED_DIR}" -B "${_core_build}" -G "${CMAKE_GENERATOR}"
+            -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} ${_launcher}
+    OUTPUT_QUIET RESULT_VARIABLE _cfg_rc)
+  if(NOT _cfg_rc EQUAL 0)
+    file(REMOVE "${_core_build}/liggghts-core-info.cmake")
+    message(FATAL_ERROR "Configuring the LIGGGHTS core in ${_core_build} failed; "
+                        "run: cmake -S ${LIGGGHTS_PREPARED_DIR} -B ${_core_build}")
+  endif()
+endif()
+include("${_core_build}/liggghts-core-info.cmake")
+
+include(ProcessorCount)
+ProcessorCount(_ncpu)
+if(_ncpu EQUAL 0)
+  set(_ncpu 2)
+endif()
+# Always run: a no-op (about a second) when the cached archive is up to date.
+add_custom_target(liggghts_core_build ALL
+  COMMAND ${CMAKE_COMMAND} --build "${_core_build}" --parallel ${_ncpu}
+  BYPRODUCTS "${LIGGGHTS_CORE_LIBRARY}"
+  COMMENT "LIGGGHTS core (cached in ${_core_build})"
+  USES_TERMINAL)
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(VTK 9 REQUIRED COMPONENTS ${LIGGGHTS_VTK_COMPONENTS})
+find_package(JPEG REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# ---- our styles ----------------------------------------------------------
+set(CPM_STYLE_SOURCES
+    src/fix_cpm.cpp)
+set(CPM_STYLE_SUPPORT_SOURCES
+    src/fix_cpm_options.cpp)   # no LIGGGHTS headers: also unit-tested alone
+file(GLOB CPM_STYLE_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.h")
+
+# style_<kind>.h = LIGGGHTS' generated list + each of our headers that
+# registers a style of that kind (the same rule as LIGGGHTS' Make.sh).
+set(_gen "${CMAKE_CURRENT_BINARY_DIR}/generated-styles")
+set(_macro_style_fix.h FIX_CLASS)
+set(_macro_style_compute.h COMPUTE_CLASS)
+set(_macro_style_dump.h DUMP_CLASS)
+set(_macro_style_command.h COMMAND_CLASS)
+foreach(hdr IN LISTS LIGGGHTS_EXTENDED_STYLE_HEADERS)
+  file(READ "${LIGGGHTS_SRC}/${hdr}" _content)
+  set(_content "${_content}// CFD-CPM styles:\n")
+  foreach(ours IN LISTS CPM_STYLE_HEADERS)
+    file(STRINGS "${ours}" _hit REGEX "^#ifdef ${_macro_${hdr}}")
+    if(_hit)
+      get_filename_component(_name "${ours}" NAME)
+      set(_content "${_content}#include \"${_name}\"\n")
+    endif()
+  endforeach()
+  file(WRITE "${_gen}/${hdr}.tmp" "${_content}")
+  configure_file("${_gen}/${hdr}.tmp" "${_gen}/${hdr}" COPYONLY)   # touched only if changed
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CPM_STYLE_HEADERS})
+
+set(_ligg_style_sources ${LIGGGHTS_STYLE_DEPENDENT_SOURCES})
+list(REMOVE_ITEM _ligg_style_sources main.cpp)
+list(TRANSFORM _ligg_style_sources PREPEND "${LIGGGHTS_SRC}/")
+set_source_files_properties(${_ligg_style_sources} PROPERTIES
+  COMPILE_OPTIONS "${LIGGGHTS_CXX_FLAGS}"
+  COMPILE_DEFINITIONS "${LIGGGHTS_DEFINITIONS}")
+
+set(_vtk_targets ${LIGGGHTS_VTK_COMPONENTS})
+list(TRANSFORM _vtk_targets PREPEND "VTK::")
+
+add_library(liggghts_core STATIC IMPORTED GLOBAL)
+set_target_properties(liggghts_core PROPERTIES IMPORTED_LOCATION "${LIGGGHTS_CORE_LIBRARY}")
+add_dependencies(liggghts_core liggghts_core_build)
+
+add_library(cpm_fix_options STATIC ${CPM_STYLE_SUPPORT_SOURCES})
+target_include_directories(cpm_fix_options PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+
+add_library(liggghts_shared SHARED ${_ligg_style_sources} ${CPM_STYLE_SOURCES})
+set_target_properties(liggghts_shared PROPERTIES OUTPUT_NAME liggghts)
+target_compile_definitions(liggghts_shared PUBLIC ${LIGGGHTS_DEFINITIONS})
+# LIGGGHTS headers use `register`, which C++17 only warns about.
+target_compile_options(liggghts_shared PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wno-register>)
+target_include_directories(liggghts_shared BEFORE PUBLIC "${_gen}")
+target_include_directories(liggghts_shared PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${LIGGGHTS_SRC}")
+target_link_libraries(liggghts_shared
+  PRIVATE "-Wl,--whole-archive" liggghts_core "-Wl,--no-whole-archive" cpm_fix_options
+  PUBLIC MPI::MPI_CXX ${_vtk_targets} JPEG::JPEG ZLIB::ZLIB)
+if(TARGET cpm::core)
+  target_link_libraries(liggghts_shared PRIVATE cpm::core)
+endif()
+add_library(liggghts::liggghts ALIAS liggghts_shared)
+
+add_executable(liggghts_bin "${LIGGGHTS_SRC}/main.cpp")
+set_target_properties(liggghts_bin PROPERTIES OUTPUT_NAME liggghts
+                      RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+set_source_files_properties("${LIGGGHTS_SRC}/main.cpp" PROPERTIES COMPILE_OPTIONS "${LIGGGHTS_CXX_FLAGS}")
+target_link_libraries(liggghts_bin PRIVATE liggghts_shared)
+set_target_properties(liggghts_shared PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+
+set(CFDCPM_LIGGGHTS_EXECUTABLE "$<TARGET_FILE:liggghts_bin>" PARENT_SCOPE)

@@ -1,0 +1,188 @@
+/* ----------------------------------------------------------------------
+   CFD-CPM: keyword/value parsing for `fix cpm` (see fix_cpm_options.h).
+------------------------------------------------------------------------- */
+#include "fix_cpm_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+namespace cfdcpm {
+
+namespace {
+
+using Args = std::vector<std::string>;
+
+[[noreturn]] void fail(const std::string& msg) { throw std::invalid_argument("fix cpm: " + msg); }
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// Cursor over the argument list that knows which keyword it is reading.
+class ArgReader {
+ public:
+  ArgReader(const Args& args, std::size_t& pos, std::string keyword)
+      : args_(args), pos_(pos), keyword_(std::move(keyword)) {}
+
+  const std::string& next(const char* what) {
+    if (pos_ >= args_.size())
+      fail("keyword '" + keyword_ + "' is missing its value (" + what + ")");
+    return args_[pos_++];
+  }
+
+  double number(const char* what) {
+    const std::string& s = next(what);
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+      fail("keyword '" + keyword_ + "' expects a number for " + what + ", got '" + s + "'");
+    return v;
+  }
+
+  double numberIn(const char* what, double lo, double hi, bool loOpen, bool hiOpen) {
+    const double v = number(what);
+    const bool ok = (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+    if (!ok)
+      fail("keyword '" + keyword_ + "': " + what + " = " + std::to_string(v) + " is outside " +
+           (loOpen ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) + (hiOpen ? ")" : "]"));
+    return v;
+  }
+
+  double positive(const char* what) { return numberIn(what, 0.0, HUGE_VAL, true, true); }
+
+  int positiveInt(const char* what) {
+    const std::string& s = next(what);
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0' || errno == ERANGE)
+      fail("keyword '" + keyword_ + "' expects an integer for " + what + ", got '" + s + "'");
+    if (v <= 0 || v > 1000000)
+      fail("keyword '" + keyword_ + "': " + what + " must be a positive cell count, got " + s);
+    return static_cast<int>(v);
+  }
+
+  const std::string& choice(const char* what, const std::vector<std::string>& valid) {
+    const std::string& s = next(what);
+    for (const auto& v : valid)
+      if (s == v) return s;
+    fail("keyword '" + keyword_ + "': unknown " + what + " '" + s + "' (valid: " + joined(valid) + ")");
+  }
+
+  bool peekIs(const std::string& word) const { return pos_ < args_.size() && args_[pos_] == word; }
+  void skip() { ++pos_; }
+
+ private:
+  const Args& args_;
+  std::size_t& pos_;
+  std::string keyword_;
+};
+
+using Handler = std::function<void(ArgReader&, FixCpmOptions&)>;
+
+const std::map<std::string, Handler>& handlers() {
+  static const std::map<std::string, Handler> table = {
+      {"cells",
+       [](ArgReader& r, FixCpmOptions& o) {
+         o.cells[0] = r.positiveInt("nx");
+         o.cells[1] = r.positiveInt("ny");
+         o.cells[2] = r.positiveInt("nz");
+       }},
+      {"bounds",
+       [](ArgReader& r, FixCpmOptions& o) {
+         if (r.peekIs("box")) {
+           r.skip();
+           o.boundsFromBox = true;
+           return;
+         }
+         static const char* names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+         for (int i = 0; i < 6; ++i) o.bounds[i] = r.number(names[i]);
+         for (int d = 0; d < 3; ++d)
+           if (!(o.bounds[2 * d + 1] > o.bounds[2 * d]))
+             fail(std::string("keyword 'bounds': ") + names[2 * d + 1] + " must be larger than " + names[2 * d]);
+         o.boundsFromBox = false;
+       }},
+      {"stress", [](ArgReader& r, FixCpmOptions& o) { o.stressModel = r.choice("stress model", {"ss", "hc", "lun"}); }},
+      {"eps_max", [](ArgReader& r, FixCpmOptions& o) { o.epsMax = r.numberIn("eps_max", 0.0, 1.0, true, true); }},
+      {"delta", [](ArgReader& r, FixCpmOptions& o) { o.delta = r.numberIn("delta", 0.0, 1.0, true, true); }},
+      {"hc_pstar", [](ArgReader& r, FixCpmOptions& o) { o.hcPressure = r.positive("P* [Pa]"); }},
+      {"hc_beta", [](ArgReader& r, FixCpmOptions& o) { o.hcExponent = r.positive("beta"); }},
+      {"ss_fr", [](ArgReader& r, FixCpmOptions& o) { o.ssFr = r.positive("Fr [N/m^2]"); }},
+      {"ss_r", [](ArgReader& r, FixCpmOptions& o) { o.ssR = r.positive("r"); }},
+      {"ss_s", [](ArgReader& r, FixCpmOptions& o) { o.ssS = r.positive("s"); }},
+      {"ss_eps_min", [](ArgReader& r, FixCpmOptions& o) { o.ssEpsMin = r.numberIn("eps_min", 0.0, 1.0, false, true); }},
+      {"ss_phi", [](ArgReader& r, FixCpmOptions& o) { o.ssPhiDeg = r.numberIn("phi [deg]", 0.0, 90.0, false, true); }},
+      {"restitution", [](ArgReader& r, FixCpmOptions& o) { o.restitution = r.numberIn("e", 0.0, 1.0, false, false); }},
+      {"limiter", [](ArgReader& r, FixCpmOptions& o) { o.limiter = r.choice("limiter", {"absolute", "relative"}); }},
+      {"position_update",
+       [](ArgReader& r, FixCpmOptions& o) {
+         o.correctedPositionUpdate = r.choice("position update", {"corrected", "verlet"}) == "corrected";
+       }},
+      {"wall",
+       [](ArgReader& r, FixCpmOptions& o) {
+         static const std::vector<std::string> faces = {"all", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+         const std::string& face = r.choice("wall", faces);
+         WallOptions w;
+         w.restitution = r.numberIn("e_w", 0.0, 1.0, false, false);
+         w.friction = r.numberIn("mu_w", 0.0, HUGE_VAL, false, true);
+         w.tangentialRestitution = r.numberIn("beta0", 0.0, 1.0, false, false);
+         if (face == "all") {
+           o.walls.fill(w);
+         } else {
+           for (int f = 0; f < NUM_WALL_FACES; ++f)
+             if (faces[f + 1] == face) o.walls[f] = w;
+         }
+       }},
+      {"gas", [](ArgReader& r, FixCpmOptions& o) { o.coupled = r.choice("gas mode", {"none", "coupled"}) == "coupled"; }},
+      {"vtk",
+       [](ArgReader& r, FixCpmOptions& o) {
+         const std::string& every = r.next("N (steps between files, 0 = off)");
+         char* end = nullptr;
+         const long n = std::strtol(every.c_str(), &end, 10);
+         if (every.empty() || *end != '\0' || n < 0)
+           fail("keyword 'vtk' expects a non-negative step count N, got '" + every + "'");
+         o.vtkEvery = static_cast<int>(n);
+         o.vtkPrefix = r.next("file prefix");
+       }},
+  };
+  return table;
+}
+
+}  // namespace
+
+const std::vector<std::string>& fixCpmKeywords() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& kv : handlers()) n.push_back(kv.first);
+    return n;
+  }();
+  return names;
+}
+
+FixCpmOptions parseFixCpmOptions(const Args& args) {
+  FixCpmOptions o;
+  bool haveCells = false;
+  std::size_t pos = 0;
+  while (pos < args.size()) {
+    const std::string keyword = args[pos++];
+    const auto it = handlers().find(keyword);
+    if (it == handlers().end())
+      fail("unknown keyword '" + keyword + "' (valid: " + joined(fixCpmKeywords()) + ")");
+    ArgReader reader(args, pos, keyword);
+    it->second(reader, o);
+    haveCells = haveCells || keyword == "cells";
+  }
+  if (!haveCells) fail("missing required keyword 'cells nx ny nz'");
+  if (o.stressModel == "ss" && !(o.ssEpsMin < o.epsMax))
+    fail("ss_eps_min (" + std::to_string(o.ssEpsMin) + ") must be below eps_max (" + std::to_string(o.epsMax) + ")");
+  return o;
+}
+
+}  // namespace cfdcpm

@@ -1,0 +1,75 @@
+/* ----------------------------------------------------------------------
+   CFD-CPM: options of `fix cpm`, parsed from LIGGGHTS' keyword/value list.
+
+   Kept free of LIGGGHTS headers so the parser is unit-tested on its own;
+   FixCPM turns a std::invalid_argument from here into error->all().
+   Every keyword, its default and an example: doc/fix_cpm.txt.
+------------------------------------------------------------------------- */
+#ifndef CFDCPM_FIX_CPM_OPTIONS_H
+#define CFDCPM_FIX_CPM_OPTIONS_H
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace cfdcpm {
+
+// Hard-sphere wall parameters, spec section 9, Table 3 defaults.
+struct WallOptions {
+  double restitution = 0.97;            // e_w
+  double friction = 0.35;               // mu_w
+  double tangentialRestitution = 0.0;   // beta0
+};
+
+// Walls in the order xlo, xhi, ylo, yhi, zlo, zhi.
+enum WallFace { XLO = 0, XHI, YLO, YHI, ZLO, ZHI, NUM_WALL_FACES };
+
+struct FixCpmOptions {
+  // Grid (spec section 4): nx ny nz cells over explicit bounds or the box.
+  std::array<int, 3> cells{{0, 0, 0}};
+  bool boundsFromBox = true;
+  std::array<double, 6> bounds{{0, 0, 0, 0, 0, 0}};   // xlo xhi ylo yhi zlo zhi
+
+  // Stress model (spec section 6, Table 1; Table 3 defaults).
+  std::string stressModel = "ss";       // ss | hc | lun
+  double epsMax = 0.64;                 // close packing
+  double delta = 1e-7;                  // regularisation of (eps_max - eps_s)
+  double hcPressure = 10.0;             // HC: P* [Pa]
+  double hcExponent = 2.0;              // HC: beta
+  double ssFr = 0.05;                   // SS: Fr [N/m^2]
+  double ssR = 2.0;                     // SS: r
+  double ssS = 3.0;                     // SS: s
+  double ssEpsMin = 0.5;                // SS: eps_min
+  double ssPhiDeg = 28.0;               // SS: internal friction angle [deg]
+
+  // Collision update (spec section 7).
+  double restitution = 0.97;            // e (particle-particle)
+  std::string limiter = "absolute";     // absolute | relative
+  bool correctedPositionUpdate = true;  // position_update corrected | verlet
+
+  std::array<WallOptions, NUM_WALL_FACES> walls{};
+
+  // Gas: none (dry granular flow) or coupled (per-atom Ksl, uf, dragforce).
+  bool coupled = false;
+
+  // Per-cell VTK output every vtkEvery steps (0: off) to vtkPrefix*.vtk.
+  int vtkEvery = 0;
+  std::string vtkPrefix = "cpm_cells";
+};
+
+// Parses the arguments after `fix ID group cpm`. Throws std::invalid_argument
+// with a message that names the offending keyword or value.
+FixCpmOptions parseFixCpmOptions(const std::vector<std::string>& args);
+
+// The keywords parseFixCpmOptions accepts, for error messages and docs.
+const std::vector<std::string>& fixCpmKeywords();
+
+// Names of the per-atom properties (fix property/atom) that `gas coupled` reads,
+// as CFDEM's couple/cfd/force/implicit registers them.
+constexpr const char* kCoupledDragCoefficient = "Ksl";     // K_i [kg/s], scalar
+constexpr const char* kCoupledFluidVelocity = "uf";        // u_f at particle, vector
+constexpr const char* kCoupledExplicitForce = "dragforce"; // explicit non-drag force, vector
+
+}  // namespace cfdcpm
+
+#endif

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Install the native stack CFD-CPM needs, from Debian's packages only.
+# Idempotent: does nothing (and needs no network) when everything is present.
+#   - adds a deb-src entry for bookworm main (needed by `apt-get source`)
+#   - apt-get installs the packages below if any is missing
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config dpkg-dev xz-utils bzip2
+  libopenmpi-dev openmpi-bin
+  libeigen3-dev libgtest-dev
+  libvtk9-dev libjpeg-dev zlib1g-dev
+  openfoam libopenfoam
+  python3-numpy python3-matplotlib
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+# deb-src entry, so that `apt-get source --tar-only` works.
+SRC_FILE=/etc/apt/sources.list.d/cfd-cpm-deb-src.sources
+need_update=0
+if ! grep -rqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then
+  echo "[setup] adding deb-src entry: $SRC_FILE"
+  $SUDO tee "$SRC_FILE" >/dev/null <<'SRC'
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm bookworm-updates
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+SRC
+  need_update=1
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+# The source lists are needed by apt-get source; refresh them once if never fetched.
+if ! ls /var/lib/apt/lists/*_source_Sources* >/dev/null 2>&1; then need_update=1; fi
+
+if [ "${#missing[@]}" -gt 0 ] || [ "$need_update" -eq 1 ]; then
+  echo "[setup] apt-get update"
+  $SUDO apt-get update -qq
+fi
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "[setup] installing: ${missing[*]}"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "[setup] all Debian packages present"
+fi
