@@ -1,0 +1,27 @@
+# cpm-core: the physics of docs/cpm-model-spec.md (sections 3-9) on plain
+# arrays. No LIGGGHTS, OpenFOAM or MPI headers: both adaptors link this.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(cpm_core STATIC
+  src/grid.cpp
+  src/mapping.cpp
+  src/cell_statistics.cpp
+  src/stress.cpp
+  src/drag.cpp
+  src/collision.cpp
+  src/walls.cpp
+  src/integrator.cpp
+  src/stepper.cpp
+  src/names.cpp)
+add_library(cpm::core ALIAS cpm_core)
+target_include_directories(cpm_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(cpm_core PUBLIC Eigen3::Eigen)
+target_compile_features(cpm_core PUBLIC cxx_std_17)
+set_target_properties(cpm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(cpm_core PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+
+if(CFDCPM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

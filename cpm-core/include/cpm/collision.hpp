@@ -1,0 +1,97 @@
+// cpm-core: collision velocity update (spec section 7, paper eqs. 26-30).
+//
+// (a) solids-pressure part: face gradient of p_s interpolated to the
+//     particle, du_I = -dt [grad p_s]_i / (rho_p eps_s|_i), limited by
+//     MinMod against -(1+e) times the velocity relative to the local mean and
+//     applied only when that relative velocity points up the eps_s gradient.
+// (b) viscous part: Gauss-theorem cell force F_c = sum_faces tau_f . S_f
+//     (tau = 2 eps_s mu_s S, tension positive, i.e. F_c = -sum sigma_dev,f . S_f),
+//     shared to the particles by volume, du_II = dt F_i / m_i.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cpm/cell_statistics.hpp"
+
+namespace cpm {
+
+// Section 7a limiter [choice]: absolute (paper eq. 27, default) uses
+// -(1+e)|u_i| du_rel/|du_rel|, relative uses -(1+e) du_rel.
+enum class LimiterVariant { Absolute, Relative };
+// "absolute" | "relative"; throws std::invalid_argument listing both.
+LimiterVariant limiterFromName(const std::string& name);
+const std::vector<std::string>& limiterNames();
+
+// Stress on wall faces in the Gauss sum of section 7b [choice]:
+// AdjacentCell (zero gradient, default: a uniform stress gives no force in
+// wall cells either) or Zero (traction-free walls).
+enum class WallFaceStress { AdjacentCell, Zero };
+
+struct CollisionOptions {
+  double restitution = 0.97;                 // e, particle-particle (Table 3)
+  LimiterVariant limiter = LimiterVariant::Absolute;
+  WallFaceStress wallStress = WallFaceStress::AdjacentCell;
+  bool pressurePart = true;                  // apply du_I' (section 7a)
+  bool viscousPart = true;                   // apply du_II (section 7b)
+};
+
+// A field on the faces of one grid: component a on the a-faces (grid.hpp).
+struct FaceVectorField {
+  void resize(const Grid& grid);
+  std::vector<double> component[3];
+  // Pointers in the form interpolateFaceVector() takes.
+  void pointers(const double* out[3]) const;
+};
+
+// Section 7a: gradient of a cell-centred scalar on the cell faces,
+// (f_{c} - f_{c-1}) / h between neighbours, 0 on the wall faces
+// (zero-gradient wall values, as in the interpolation of section 4).
+void faceGradient(const Grid& grid, const double* cellField, FaceVectorField& out);
+
+// Componentwise MinMod: 0 where the signs differ, else the smaller magnitude.
+Vec3 minMod(const Vec3& a, const Vec3& b);
+
+// Section 7a for one particle, given du_I, the particle velocity u' and its
+// velocity relative to the local mean du_rel, and grad eps_s at the particle.
+struct LimitedCorrection {
+  Vec3 velocityChange = Vec3::Zero();   // du_I'
+  bool limited = false;                 // MinMod changed du_I (some component)
+  bool wrongDirection = false;          // du_rel . grad eps_s <= 0: not applied
+};
+LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity, const Vec3& relativeVelocity,
+                                          const Vec3& gradEpsS, double restitution, LimiterVariant limiter);
+
+// Section 7b, eq. 28: F_c = sum_faces tau_f . S_f with face stress the mean of
+// the two neighbouring cells' tau (9 per cell, row-major); cells without
+// mapped particle volume get F_c = 0 (nothing there to push). force: 3/cell.
+void viscousCellForces(const Grid& grid, const double* viscousStress, const double* epsS, WallFaceStress wallStress,
+                       double* force);
+
+// Section 7b, eq. 29: F_i = sum_c w_ic V_i / (eps_s,c V_cell) F_c, so that
+// sum_i F_i = sum_c F_c.
+Vec3 viscousParticleForce(const Grid& grid, const ParticleStencil& s, double particleVolume, const double* epsS,
+                          const double* cellForce);
+
+// Everything the per-particle update reads: finalised cell and face fields.
+struct CollisionFields {
+  const double* epsS = nullptr;             // per cell
+  const double* solidsVelocity = nullptr;   // U_s,c, 3 per cell
+  const double* viscousForce = nullptr;     // F_c, 3 per cell
+  const double* pressureGradient[3] = {nullptr, nullptr, nullptr};   // grad p_s on faces
+  const double* epsGradient[3] = {nullptr, nullptr, nullptr};        // grad eps_s on faces
+};
+
+struct ParticleCollision {
+  Vec3 pressureChange = Vec3::Zero();   // du_I' (eq. 27)
+  Vec3 viscousChange = Vec3::Zero();    // du_II (eq. 30)
+  bool limited = false;
+  bool wrongDirection = false;
+};
+
+// Sections 7a + 7b for one particle of mass m and volume V with velocity u'.
+ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, const CollisionFields& fields,
+                                  const Vec3& velocity, double mass, double volume, double dt,
+                                  const CollisionOptions& options);
+
+}  // namespace cpm

@@ -1,0 +1,13 @@
+// cpm-core: everything (Continuum Particle Model, spec sections 3-9).
+#pragma once
+
+#include "cpm/cell_statistics.hpp"
+#include "cpm/collision.hpp"
+#include "cpm/drag.hpp"
+#include "cpm/grid.hpp"
+#include "cpm/integrator.hpp"
+#include "cpm/mapping.hpp"
+#include "cpm/stepper.hpp"
+#include "cpm/stress.hpp"
+#include "cpm/views.hpp"
+#include "cpm/walls.hpp"

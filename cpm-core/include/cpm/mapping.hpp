@@ -1,0 +1,37 @@
+// cpm-core: mapping (particle -> grid) and interpolation (grid -> particle),
+// spec section 4. One generic scheme for any number of components, so the
+// LIGGGHTS fix and the OpenFOAM coupling map eps_s, U_s and K_c identically.
+#pragma once
+
+#include <cstddef>
+
+#include "cpm/grid.hpp"
+
+namespace cpm {
+
+// Interpolation, section 4: trilinear from the 8 surrounding cell centres,
+// wall-side (zero-gradient) values within half a cell of a wall.
+// field holds ncomp values per cell (c*ncomp .. c*ncomp+ncomp-1); out gets ncomp.
+void interpolateComponents(const Grid& grid, const ParticleStencil& s, const double* field, int ncomp, double* out);
+double interpolateScalar(const Grid& grid, const ParticleStencil& s, const double* field);
+Vec3 interpolateVec3(const Grid& grid, const ParticleStencil& s, const double* field);
+
+// Interpolation of a face-staggered vector (component a stored on the
+// a-faces, e.g. a face gradient; see faceGradient in collision.hpp).
+Vec3 interpolateFaceVector(const Grid& grid, const ParticleStencil& s, const double* const faceField[3]);
+
+// Mapping, section 4: inverse trilinear with the same weights w_ic; adds
+// w_ic * values[k] to cellSums[c*stride + k] for k < ncomp (ghost weights
+// are folded back onto their mirror cells, so nothing is lost at walls).
+void mapComponents(const Grid& grid, const ParticleStencil& s, const double* values, int ncomp, double* cellSums,
+                   int stride);
+
+// Solids fraction, eq. 18: eps_s,c = (1/V_cell) sum_i w_ic V_i. epsS has
+// numCells entries and is overwritten.
+void mapSolidsFraction(const Grid& grid, const ParticleStencil* stencils, ConstScalarView particleVolume,
+                       double* epsS);
+
+// Particle volume 4/3 pi r^3.
+double sphereVolume(double radius);
+
+}  // namespace cpm

@@ -1,0 +1,98 @@
+// cpm-core: one CPM particle step, sequencing the phase functions.
+//
+// Order of one step (spec sections 8, 4, 5, 6, 7, 9):
+//   beginStep   Table 2 steps 1-2: implicit-drag half kick, drift
+//   accumulate  step 3: stencils at the new positions; raw cell sums
+//               (mapped eps_s and U_s, section 5 moments), see cell_statistics.hpp
+//   -- a parallel caller sums cellSums() over ranks here --
+//   finalise    section 5 statistics, section 6 stress, face gradients of
+//               p_s and eps_s, section 7b viscous cell forces
+//   endStep     Table 2 step 5 (second half kick, giving u'), section 7
+//               collision update, position update, section 9 walls
+// step() runs all four for a serial caller.
+//
+// The stepper owns every work buffer; after reserve(n) (or the first step
+// with n particles) a step with at most n particles does no heap allocation.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cpm/cell_statistics.hpp"
+#include "cpm/collision.hpp"
+#include "cpm/grid.hpp"
+#include "cpm/integrator.hpp"
+#include "cpm/stress.hpp"
+#include "cpm/walls.hpp"
+
+namespace cpm {
+
+// Section 7 [choice]: Corrected: r^{n+1} = r^n + dt u^{n+1} (eq. 20, default,
+// stops over-packing); Verlet: keep r^n + dt v(t+dt/2).
+enum class PositionUpdate { Corrected, Verlet };
+
+struct StepperOptions {
+  double dt = 2e-4;                 // Table 3 fluid time step [s]
+  std::string stressModel = "ss";   // see stressModelNames()
+  StressParameters stress;
+  StatisticsOptions statistics;
+  CollisionOptions collision;
+  PositionUpdate positionUpdate = PositionUpdate::Corrected;
+  WallSet walls{};                  // xlo xhi ylo yhi zlo zhi, Table 3 defaults
+};
+
+struct StepReport {
+  std::size_t limitedCorrections = 0;   // particles whose du_I was cut by MinMod (eq. 27)
+  std::size_t wrongDirection = 0;       // particles moving away from denser packing: du_I' = 0
+  std::size_t wallCollisions = 0;       // section 9 collisions
+};
+
+class Stepper {
+ public:
+  // Throws std::invalid_argument for an unknown stress model or dt <= 0.
+  Stepper(const Grid& grid, const StepperOptions& options, std::size_t particleCapacity = 0);
+
+  // Grows the per-particle work buffers (the only call that allocates).
+  void reserve(std::size_t particles);
+
+  // Phases, in this order.
+  void beginStep(const ParticleArrays& particles, const ParticleForcing& forcing);
+  void accumulate(const ParticleArrays& particles);
+  double* cellSums() { return cellSums_.data(); }               // kCellSumStride * numCells doubles
+  std::size_t cellSumCount() const { return cellSums_.size(); }
+  void finalise();
+  StepReport endStep(const ParticleArrays& particles, const ParticleForcing& forcing);
+
+  // endStep's parts, for callers (and the benchmark) that time them.
+  void finishVerlet(const ParticleArrays& particles, const ParticleForcing& forcing);   // Table 2 step 5
+  StepReport applyCollisions(const ParticleArrays& particles);                          // section 7 + position
+  std::size_t applyWalls(const ParticleArrays& particles);                              // section 9
+
+  // All phases with the same forcing for both half kicks (serial caller).
+  StepReport step(const ParticleArrays& particles, const ParticleForcing& forcing);
+
+  const Grid& grid() const { return grid_; }
+  const StepperOptions& options() const { return options_; }
+  const StressModel& stressModel() const { return *stress_; }
+  // Finalised per-cell fields (eps_s, U_s, p_s, Theta, |S|, ...), valid after finalise().
+  const CellFields& cells() const { return cells_; }
+  const FaceVectorField& pressureGradient() const { return pressureGradient_; }
+  const FaceVectorField& epsGradient() const { return epsGradient_; }
+
+ private:
+  void ensureCapacity(std::size_t particles);
+
+  Grid grid_;
+  StepperOptions options_;
+  std::unique_ptr<StressModel> stress_;
+  std::vector<double> cellSums_;
+  CellFields cells_;
+  FaceVectorField pressureGradient_, epsGradient_;
+  std::vector<ParticleStencil> stencils_;   // per particle, at the drifted positions
+  std::vector<double> volume_;              // V_i
+  std::vector<double> halfStepVelocity_;    // v(t+dt/2), for the corrected position update
+};
+
+}  // namespace cpm

@@ -1,0 +1,143 @@
+// cpm-core: per-cell particle statistics (spec sections 4 and 5).
+#include "cpm/cell_statistics.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "cpm/mapping.hpp"
+
+namespace cpm {
+
+void CellFields::resize(std::size_t n) {
+  for (auto* scalar : {&epsS, &mass, &count, &theta, &pressure, &strainRate}) scalar->assign(n, 0.0);
+  for (auto* vec : {&solidsVelocity, &centreOfMass, &meanVelocity, &viscousForce}) vec->assign(3 * n, 0.0);
+  for (auto* tensor : {&velocityGradient, &viscousStress}) tensor->assign(9 * n, 0.0);
+}
+
+void clearCellSums(double* sums, std::size_t numCells) {
+  std::fill(sums, sums + kCellSumStride * numCells, 0.0);
+}
+
+void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double* r, const double* u, double mass,
+                        double volume, double* sums) {
+  using namespace cellsum;
+  // Mapped part, section 4 / eq. 18: volume, mass and momentum with weights w_ic.
+  const double mapped[5] = {volume, mass, mass * u[0], mass * u[1], mass * u[2]};
+  mapComponents(grid, s, mapped, 5, sums + kMappedVolume, kCellSumStride);
+
+  // Statistics part, section 5: moments about the home cell's centre.
+  double* cell = sums + static_cast<std::size_t>(s.homeCell) * kCellSumStride;
+  const Vec3 centre = grid.cellCentre(s.homeCell);
+  const double d[3] = {r[0] - centre[0], r[1] - centre[1], r[2] - centre[2]};
+  cell[kMass] += mass;
+  cell[kCount] += 1.0;
+  for (int a = 0; a < 3; ++a) {
+    cell[kMassPosition + a] += mass * d[a];
+    cell[kMomentum + a] += mass * u[a];
+    for (int b = 0; b < 3; ++b) cell[kPositionVelocity + 3 * a + b] += mass * d[a] * u[b];
+  }
+  cell[kSecondMoment + 0] += mass * d[0] * d[0];
+  cell[kSecondMoment + 1] += mass * d[1] * d[1];
+  cell[kSecondMoment + 2] += mass * d[2] * d[2];
+  cell[kSecondMoment + 3] += mass * d[0] * d[1];
+  cell[kSecondMoment + 4] += mass * d[0] * d[2];
+  cell[kSecondMoment + 5] += mass * d[1] * d[2];
+  cell[kVelocitySquared] += mass * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+}
+
+void accumulateCellSums(const Grid& grid, const ParticleStencil* stencils, const ParticleArrays& p,
+                        ConstScalarView volume, double* sums) {
+  clearCellSums(sums, grid.numCells());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    accumulateParticle(grid, stencils[i], p.position.at(i), p.velocity.at(i), p.mass[i], volume[i], sums);
+}
+
+Mat3 regularisedInverse(const Mat3& g, double eigenvalueFloor, double maxCondition, int* rank) {
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(g);
+  const Vec3 lambda = eig.eigenvalues();   // ascending
+  const double cut = std::max(eigenvalueFloor, lambda[2] / maxCondition);
+  Mat3 inverse = Mat3::Zero();
+  int kept = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (!(lambda[k] > cut)) continue;   // unresolved direction, section 5 [choice]
+    const Vec3 q = eig.eigenvectors().col(k);
+    inverse += q * q.transpose() / lambda[k];
+    ++kept;
+  }
+  if (rank) *rank = kept;
+  return kept == 3 ? Mat3(g.inverse()) : inverse;   // full rank: the exact inverse, no eigenvector round-off
+}
+
+namespace {
+
+Mat3 symmetricFromSums(const double* m) {
+  Mat3 s;
+  s << m[0], m[3], m[4], m[3], m[1], m[5], m[4], m[5], m[2];
+  return s;
+}
+
+// Fills the gradient and Theta of a cell whose M, N, R_cm, V_cm, G and C are set.
+void velocityGradientAndTheta(CellStatistics& st, double meanSquaredFluctuation, double minCellEdge,
+                              const StatisticsOptions& opt) {
+  if (st.count >= opt.minParticlesForGradient) {
+    const double spread = opt.minSpreadFraction * minCellEdge;
+    const Mat3 gInverse = regularisedInverse(st.gyration, spread * spread, opt.maxConditionNumber,
+                                             &st.resolvedDirections);
+    st.velocityGradient = gInverse * st.correlation;   // eq. 15
+  }
+  double fluctuation = meanSquaredFluctuation;   // <|v - V_cm|^2>
+  if (opt.theta == ThetaDefinition::AboutLinearFit)   // minus the part the linear fit explains
+    fluctuation -= (st.correlation.transpose() * st.velocityGradient).trace();
+  st.theta = std::max(0.0, fluctuation / 3.0);   // section 5 / Table 1; >= 0 against round-off
+}
+
+}  // namespace
+
+CellStatistics finaliseCell(const double* sum, const Vec3& cellCentre, double minCellEdge,
+                            const StatisticsOptions& opt) {
+  using namespace cellsum;
+  CellStatistics st;
+  st.centreOfMass = cellCentre;
+  st.count = static_cast<int>(std::lround(sum[kCount]));
+  st.mass = sum[kMass];
+  if (!(st.mass > 0.0) || st.count == 0) return st;   // empty cell: all zero
+
+  const double invM = 1.0 / st.mass;
+  const Vec3 offset = Vec3(sum[kMassPosition], sum[kMassPosition + 1], sum[kMassPosition + 2]) * invM;
+  st.centreOfMass = cellCentre + offset;   // R_cm = sum m r / M
+  st.meanVelocity = Vec3(sum[kMomentum], sum[kMomentum + 1], sum[kMomentum + 2]) * invM;   // V_cm
+  // eq. 16: G = (1/M) sum m d d^T - d_cm d_cm^T   (d relative to x_c)
+  st.gyration = symmetricFromSums(sum + kSecondMoment) * invM - offset * offset.transpose();
+  // eq. 17: C = (1/M) sum m d u^T - d_cm V_cm^T
+  st.correlation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(sum + kPositionVelocity) * invM -
+                   offset * st.meanVelocity.transpose();
+  const double meanSquare = sum[kVelocitySquared] * invM - st.meanVelocity.squaredNorm();
+  velocityGradientAndTheta(st, meanSquare, minCellEdge, opt);
+  return st;
+}
+
+void finaliseCellStatistics(const Grid& grid, const double* sums, const StatisticsOptions& options,
+                            CellFields& out) {
+  using namespace cellsum;
+  const double invCellVolume = 1.0 / grid.cellVolume();
+  const double minEdge = grid.minSpacing();
+  for (std::size_t c = 0; c < grid.numCells(); ++c) {
+    const double* sum = sums + c * kCellSumStride;
+    out.epsS[c] = sum[kMappedVolume] * invCellVolume;   // eq. 18
+    const double mappedMass = sum[kMappedMass];
+    for (int a = 0; a < 3; ++a)   // U_s,c, section 7a [choice]: mass-weighted mapped mean
+      out.solidsVelocity[3 * c + a] = mappedMass > 0.0 ? sum[kMappedMomentum + a] / mappedMass : 0.0;
+
+    const CellStatistics st = finaliseCell(sum, grid.cellCentre(c), minEdge, options);
+    out.mass[c] = st.mass;
+    out.count[c] = st.count;
+    out.theta[c] = st.theta;
+    Eigen::Map<Vec3>(&out.centreOfMass[3 * c]) = st.centreOfMass;
+    Eigen::Map<Vec3>(&out.meanVelocity[3 * c]) = st.meanVelocity;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&out.velocityGradient[9 * c]) = st.velocityGradient;
+  }
+}
+
+}  // namespace cpm

@@ -1,0 +1,149 @@
+// cpm-core: collision velocity update (spec section 7).
+#include "cpm/collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cpm/mapping.hpp"
+#include "names.hpp"
+
+namespace cpm {
+
+const std::vector<std::string>& limiterNames() {
+  static const std::vector<std::string> names = {"absolute", "relative"};
+  return names;
+}
+
+LimiterVariant limiterFromName(const std::string& name) {
+  const std::string key = detail::lowercase(name);
+  if (key == "absolute") return LimiterVariant::Absolute;
+  if (key == "relative") return LimiterVariant::Relative;
+  throw detail::unknownName("limiter", name, limiterNames());
+}
+
+void FaceVectorField::resize(const Grid& grid) {
+  for (int a = 0; a < 3; ++a) component[a].assign(grid.numFaces(a), 0.0);
+}
+
+void FaceVectorField::pointers(const double* out[3]) const {
+  for (int a = 0; a < 3; ++a) out[a] = component[a].data();
+}
+
+void faceGradient(const Grid& grid, const double* f, FaceVectorField& out) {
+  const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
+  for (int a = 0; a < 3; ++a) {
+    const double invH = 1.0 / grid.spacing(a);
+    double* g = out.component[a].data();
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const int along = a == 0 ? i : a == 1 ? j : k;
+          const std::size_t c = grid.index(i, j, k);
+          const std::size_t lowFace = grid.faceIndex(a, i, j, k);   // low face of c has c's own ijk
+          if (along == 0) {
+            g[lowFace] = 0.0;   // wall face: zero gradient (section 4 boundary values)
+          } else {
+            const std::size_t below = c - (a == 0 ? 1 : a == 1 ? n[0] : std::size_t(n[0]) * n[1]);
+            g[lowFace] = (f[c] - f[below]) * invH;   // section 7a: [grad]_f between cell centres
+          }
+          if (along == n[a] - 1) g[grid.faceIndex(a, i + (a == 0), j + (a == 1), k + (a == 2))] = 0.0;
+        }
+  }
+}
+
+Vec3 minMod(const Vec3& a, const Vec3& b) {
+  Vec3 m;
+  for (int k = 0; k < 3; ++k)   // eq. 27, MinMod componentwise
+    m[k] = a[k] * b[k] <= 0.0 ? 0.0 : (std::abs(a[k]) < std::abs(b[k]) ? a[k] : b[k]);
+  return m;
+}
+
+LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity, const Vec3& relativeVelocity,
+                                          const Vec3& gradEpsS, double restitution, LimiterVariant limiter) {
+  LimitedCorrection out;
+  if (!(relativeVelocity.dot(gradEpsS) > 0.0)) {   // section 7a: only when moving towards denser packing
+    out.wrongDirection = true;
+    return out;
+  }
+  const double relativeSpeed = relativeVelocity.norm();
+  // eq. 27: limit = -(1+e)|u_i| du_rel/|du_rel| (absolute) or -(1+e) du_rel (relative)
+  const Vec3 limit = limiter == LimiterVariant::Absolute
+                         ? Vec3(-(1.0 + restitution) * velocity.norm() / relativeSpeed * relativeVelocity)
+                         : Vec3(-(1.0 + restitution) * relativeVelocity);
+  out.velocityChange = minMod(duI, limit);
+  out.limited = out.velocityChange != duI;
+  return out;
+}
+
+namespace {
+
+// Face stress (9 values) between cells `inside` and `neighbour` (or the wall when neighbour < 0).
+inline const double* faceStress(const double* tau, std::ptrdiff_t inside, std::ptrdiff_t neighbour,
+                                WallFaceStress wall, double* scratch) {
+  if (neighbour < 0) {
+    if (wall == WallFaceStress::AdjacentCell) return tau + 9 * inside;
+    std::fill(scratch, scratch + 9, 0.0);
+    return scratch;
+  }
+  for (int k = 0; k < 9; ++k) scratch[k] = 0.5 * (tau[9 * inside + k] + tau[9 * neighbour + k]);   // linear, section 7b
+  return scratch;
+}
+
+}  // namespace
+
+void viscousCellForces(const Grid& grid, const double* tau, const double* epsS, WallFaceStress wall, double* force) {
+  const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
+  const std::ptrdiff_t stride[3] = {1, n[0], std::ptrdiff_t(n[0]) * n[1]};
+  double lowScratch[9], highScratch[9];
+  for (std::size_t c = 0; c < grid.numCells(); ++c) {
+    Vec3 f = Vec3::Zero();
+    const auto ijk = grid.ijk(c);
+    const auto cell = static_cast<std::ptrdiff_t>(c);
+    for (int a = 0; a < 3; ++a) {
+      const std::ptrdiff_t below = ijk[a] > 0 ? cell - stride[a] : -1;
+      const std::ptrdiff_t above = ijk[a] < n[a] - 1 ? cell + stride[a] : -1;
+      const double* low = faceStress(tau, cell, below, wall, lowScratch);
+      const double* high = faceStress(tau, cell, above, wall, highScratch);
+      // eq. 28: tau_f . S_f with S_f = +A e_a on the high face, -A e_a on the low face
+      for (int b = 0; b < 3; ++b) f[b] += grid.faceArea(a) * (high[3 * b + a] - low[3 * b + a]);
+    }
+    if (!(epsS[c] > 0.0)) f.setZero();   // no particles to carry it [choice]
+    Eigen::Map<Vec3>(force + 3 * c) = f;
+  }
+}
+
+Vec3 viscousParticleForce(const Grid& grid, const ParticleStencil& s, double particleVolume, const double* epsS,
+                          const double* cellForce) {
+  Vec3 f = Vec3::Zero();
+  const double invCellVolume = 1.0 / grid.cellVolume();
+  forEachCorner(grid, s, [&](std::size_t c, double w) {
+    if (!(w > 0.0)) return;   // w > 0 implies eps_s,c > 0
+    const double share = w * particleVolume * invCellVolume / epsS[c];   // eq. 29: w_ic V_i / (eps_s,c V_cell)
+    f += share * Eigen::Map<const Vec3>(cellForce + 3 * c);
+  });
+  return f;
+}
+
+ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, const CollisionFields& fields,
+                                  const Vec3& velocity, double mass, double volume, double dt,
+                                  const CollisionOptions& options) {
+  ParticleCollision out;
+  if (options.pressurePart) {
+    const Vec3 gradP = interpolateFaceVector(grid, s, fields.pressureGradient);
+    const Vec3 gradEps = interpolateFaceVector(grid, s, fields.epsGradient);
+    const double epsAtParticle = std::max(interpolateScalar(grid, s, fields.epsS), 1e-12);
+    const double density = mass / volume;
+    const Vec3 duI = -dt * gradP / (density * epsAtParticle);   // eq. 26
+    const Vec3 relative = velocity - interpolateVec3(grid, s, fields.solidsVelocity);   // du_rel, section 7a
+    const LimitedCorrection limited =
+        limitPressureCorrection(duI, velocity, relative, gradEps, options.restitution, options.limiter);
+    out.pressureChange = limited.velocityChange;
+    out.limited = limited.limited;
+    out.wrongDirection = limited.wrongDirection;
+  }
+  if (options.viscousPart)   // eq. 30: du_II = dt F_i / m_i
+    out.viscousChange = dt / mass * viscousParticleForce(grid, s, volume, fields.epsS, fields.viscousForce);
+  return out;
+}
+
+}  // namespace cpm

@@ -1,0 +1,30 @@
+// cpm-core: velocity Verlet with implicit drag (spec section 8).
+#include "cpm/integrator.hpp"
+
+namespace cpm {
+
+Vec3 implicitDragHalfKick(const Vec3& v, const Vec3& nonDragForce, double k, const Vec3& uf, double mass, double dt) {
+  const double halfStepOverMass = 0.5 * dt / mass;
+  // Table 2, steps 1 and 5: [v + dt/(2m)(F_nd + K u_f)] / (1 + K dt/(2m))
+  return (v + halfStepOverMass * (nonDragForce + k * uf)) / (1.0 + k * halfStepOverMass);
+}
+
+void halfKick(const ParticleArrays& p, const ParticleForcing& f, double dt) {
+  const bool haveForce = !f.nonDragForce.empty();
+  const bool haveDrag = !f.dragCoefficient.empty();
+  const bool haveFluid = !f.fluidVelocity.empty();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double m = p.mass[i];
+    Vec3 force = m * f.gravity;   // F_nd = m g + explicit non-drag force
+    if (haveForce) force += f.nonDragForce.get(i);
+    const double k = haveDrag ? f.dragCoefficient[i] : 0.0;
+    const Vec3 uf = haveFluid ? Vec3(f.fluidVelocity.get(i)) : Vec3::Zero();
+    mutableVec(p.velocity, i) = implicitDragHalfKick(p.velocity.get(i), force, k, uf, m, dt);
+  }
+}
+
+void drift(Vec3View position, ConstVec3View velocity, double dt) {
+  for (std::size_t k = 0; k < 3 * position.n; ++k) position.data[k] += dt * velocity.data[k];   // Table 2, step 2
+}
+
+}  // namespace cpm

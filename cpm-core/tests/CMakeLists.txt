@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(cpm_core_tests
+  test_grid.cpp
+  test_statistics.cpp
+  test_stress.cpp
+  test_collision.cpp
+  test_drag.cpp
+  test_walls.cpp
+  test_integrator.cpp
+  test_stepper.cpp)
+target_link_libraries(cpm_core_tests PRIVATE cpm::core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(cpm_core_tests PROPERTIES LABELS unit)
