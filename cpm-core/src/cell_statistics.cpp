@@ -90,7 +90,8 @@ void velocityGradientAndTheta(CellStatistics& st, double meanSquaredFluctuation,
   double fluctuation = meanSquaredFluctuation;   // <|v - V_cm|^2>
   if (opt.theta == ThetaDefinition::AboutLinearFit)   // minus the part the linear fit explains
     fluctuation -= (st.correlation.transpose() * st.velocityGradient).trace();
-  st.theta = std::max(0.0, fluctuation / 3.0);   // section 5 / Table 1; >= 0 against round-off
+  // section 5 / Table 1; >= 0 against round-off, exactly 0 for a single particle
+  st.theta = st.count < 2 ? 0.0 : std::max(0.0, fluctuation / 3.0);
 }
 
 }  // namespace
