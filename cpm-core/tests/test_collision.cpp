@@ -1,1 +1,232 @@
+// Part 4: collision velocity update (spec section 7): face gradients, MinMod limiter, direction
+// condition, Gauss-theorem viscous cell force shared to particles by volume.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "test_helpers.hpp"
+
+namespace cpm {
+namespace {
+
+using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+void setStress(std::vector<double>& tau, std::size_t c, const Mat3& t) { Eigen::Map<RowMat3> m(&tau[9 * c]); m = t; }
+Vec3 cellForce(const std::vector<double>& f, std::size_t c) { return Eigen::Map<const Vec3>(&f[3 * c]); }
+
+bool interior(const Grid& g, std::size_t c) {
+  const auto ijk = g.ijk(c);
+  for (int a = 0; a < 3; ++a)
+    if (ijk[a] == 0 || ijk[a] == g.cells(a) - 1) return false;
+  return true;
+}
+
+Grid cubeGrid() { return Grid({0, 0, 0}, {0.05, 0.06, 0.07}, {5, 6, 7}); }
+
+TEST(FaceGradient, DifferencesNeighboursAndIsZeroOnWalls) {
+  const Grid g = cubeGrid();
+  std::vector<double> f(g.numCells());
+  for (std::size_t c = 0; c < g.numCells(); ++c) f[c] = std::pow(g.cellCentre(c)[0], 2) + 3 * g.cellCentre(c)[2];
+  FaceVectorField grad;
+  grad.resize(g);
+  faceGradient(g, f.data(), grad);
+  EXPECT_EQ(grad.component[0][g.faceIndex(0, 0, 2, 3)], 0.0);
+  EXPECT_EQ(grad.component[0][g.faceIndex(0, 5, 2, 3)], 0.0);
+  EXPECT_EQ(grad.component[2][g.faceIndex(2, 1, 1, 7)], 0.0);
+  EXPECT_NEAR(grad.component[0][g.faceIndex(0, 2, 2, 3)], (f[g.index(2, 2, 3)] - f[g.index(1, 2, 3)]) / 0.01, 1e-12);
+  EXPECT_NEAR(grad.component[2][g.faceIndex(2, 1, 1, 4)], 3.0, 1e-12);
+  EXPECT_NEAR(grad.component[1][g.faceIndex(1, 1, 3, 4)], 0.0, 1e-12);
+}
+
+TEST(MinMod, ZeroForOppositeSignsElseSmallerMagnitude) {
+  const Vec3 m = minMod(Vec3(1.0, -2.0, 3.0), Vec3(-1.0, -0.5, 5.0));
+  EXPECT_EQ(m, Vec3(0.0, -0.5, 3.0));
+  EXPECT_EQ(minMod(Vec3(0.0, 1.0, 1.0), Vec3(1.0, 0.0, 2.0)), Vec3(0.0, 0.0, 1.0));
+}
+
+TEST(Limiter, SelectableByName) {
+  EXPECT_EQ(limiterFromName("absolute"), LimiterVariant::Absolute);
+  EXPECT_EQ(limiterFromName("Relative"), LimiterVariant::Relative);
+  try {
+    limiterFromName("vanLeer");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("absolute, relative"), std::string::npos);
+  }
+}
+
+TEST(Limiter, NeverMoreThanReversesTheRelativeVelocityByOnePlusE) {
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double e = 0.97;
+  int applied = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec3 duI = 3.0 * Vec3(n(rng), n(rng), n(rng)), u(n(rng), n(rng), n(rng));
+    const Vec3 rel(n(rng), n(rng), n(rng)), gradEps(n(rng), n(rng), n(rng));
+    for (LimiterVariant variant : {LimiterVariant::Relative, LimiterVariant::Absolute}) {
+      const LimitedCorrection c = limitPressureCorrection(duI, u, rel, gradEps, e, variant);
+      if (c.wrongDirection) {
+        EXPECT_EQ(c.velocityChange, Vec3::Zero());
+        EXPECT_LE(rel.dot(gradEps), 0.0);
+        continue;
+      }
+      ++applied;
+      const Vec3 bound = variant == LimiterVariant::Relative ? Vec3((1 + e) * rel.cwiseAbs())
+                                                             : Vec3((1 + e) * u.norm() / rel.norm() * rel.cwiseAbs());
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_LE(c.velocityChange[k] * rel[k], 0.0);                           // opposes du_rel
+        EXPECT_LE(std::abs(c.velocityChange[k]), bound[k] * (1 + 1e-15));        // at most (1+e) of it
+        EXPECT_LE(std::abs(c.velocityChange[k]), std::abs(duI[k]));              // never more than du_I
+        if (variant == LimiterVariant::Relative)   // new relative velocity lies in [-e rel, rel]
+          EXPECT_GE((rel[k] + c.velocityChange[k]) * rel[k], -e * rel[k] * rel[k] * (1 + 1e-15));
+      }
+    }
+  }
+  EXPECT_GT(applied, 10000);
+}
+
+TEST(Limiter, AppliesOnlyTowardsDenserPacking) {
+  const Vec3 duI(-1.0, 0.0, 0.0), gradEps(1.0, 0.0, 0.0);
+  const auto towards = limitPressureCorrection(duI, Vec3(0.5, 0, 0), Vec3(0.5, 0, 0), gradEps, 0.97,
+                                               LimiterVariant::Relative);
+  EXPECT_FALSE(towards.wrongDirection);
+  EXPECT_TRUE(towards.limited);
+  EXPECT_NEAR(towards.velocityChange[0], -1.97 * 0.5, 1e-15);
+  const auto away = limitPressureCorrection(duI, Vec3(-0.5, 0, 0), Vec3(-0.5, 0, 0), gradEps, 0.97,
+                                            LimiterVariant::Relative);
+  EXPECT_TRUE(away.wrongDirection);
+  EXPECT_EQ(away.velocityChange, Vec3::Zero());
+}
+
+TEST(ViscousForce, UniformStressGivesZeroNetForceOnInteriorCells) {
+  const Grid g = cubeGrid();
+  Mat3 t;
+  t << 3, 1, -2, 1, 5, 0.5, -2, 0.5, -8;
+  std::vector<double> tau(9 * g.numCells()), eps(g.numCells(), 0.5), f(3 * g.numCells());
+  for (std::size_t c = 0; c < g.numCells(); ++c) setStress(tau, c, t);
+  viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::AdjacentCell, f.data());
+  for (std::size_t c = 0; c < g.numCells(); ++c) EXPECT_EQ(cellForce(f, c), Vec3::Zero()) << c;
+  viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::Zero, f.data());
+  int wallCellsWithForce = 0;
+  for (std::size_t c = 0; c < g.numCells(); ++c) {
+    if (interior(g, c))
+      EXPECT_EQ(cellForce(f, c), Vec3::Zero()) << c;
+    else
+      wallCellsWithForce += cellForce(f, c).norm() > 0.0;
+  }
+  EXPECT_GT(wallCellsWithForce, 0);   // traction-free walls: the wall cells feel the stress
+}
+
+TEST(ViscousForce, LinearStressGivesItsDivergenceTimesCellVolume) {
+  // tau_xy = tau_yx = a x, tau_zz = b z: div tau = (0, a, b); F_c = V_cell div tau (sign: + div tau).
+  const Grid g = cubeGrid();
+  const double a = 7.0, b = -3.0;
+  std::vector<double> tau(9 * g.numCells()), eps(g.numCells(), 0.5), f(3 * g.numCells());
+  for (std::size_t c = 0; c < g.numCells(); ++c) {
+    const Vec3 x = g.cellCentre(c);
+    Mat3 t = Mat3::Zero();
+    t(0, 1) = t(1, 0) = a * x[0];
+    t(2, 2) = b * x[2];
+    setStress(tau, c, t);
+  }
+  viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::AdjacentCell, f.data());
+  for (std::size_t c = 0; c < g.numCells(); ++c)
+    if (interior(g, c)) EXPECT_TRUE(cellForce(f, c).isApprox(g.cellVolume() * Vec3(0.0, a, b), 1e-12)) << c;
+}
+
+TEST(ViscousForce, OpposesAShearVelocityProfile) {
+  // u_y = sin(k x): tau_xy = mu k cos(k x) and the force must decelerate the flow (dissipation).
+  const Grid g({0, 0, 0}, {0.2, 0.01, 0.01}, {20, 1, 1});
+  const double k = 2 * M_PI / 0.2, mu = 0.3;
+  std::vector<double> tau(9 * g.numCells()), eps(g.numCells(), 0.5), f(3 * g.numCells());
+  for (std::size_t c = 0; c < g.numCells(); ++c) {
+    Mat3 gradU = Mat3::Zero();
+    gradU(0, 1) = k * std::cos(k * g.cellCentre(c)[0]);   // d u_y / d x
+    setStress(tau, c, mu * 2.0 * strainRateDeviator(gradU));
+  }
+  viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::AdjacentCell, f.data());
+  for (std::size_t c = 1; c + 1 < g.numCells(); ++c) {
+    const double uy = std::sin(k * g.cellCentre(c)[0]);
+    if (std::abs(uy) > 0.1) EXPECT_LT(cellForce(f, c)[1] * uy, 0.0) << c;
+  }
+}
+
+TEST(ViscousForce, EmptyCellsCarryNoForce) {
+  const Grid g = cubeGrid();
+  std::vector<double> tau(9 * g.numCells(), 0.0), eps(g.numCells(), 0.0), f(3 * g.numCells());
+  setStress(tau, g.index(2, 2, 2), Mat3::Identity());
+  eps[g.index(2, 2, 2)] = 0.4;
+  viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::AdjacentCell, f.data());
+  EXPECT_EQ(cellForce(f, g.index(3, 2, 2)), Vec3::Zero());   // neighbour sees a stress jump but is empty
+}
+
+TEST(ViscousForce, ParticleForcesSumToCellForces) {
+  const Grid g = test::table3Grid();
+  std::mt19937_64 rng(8);
+  test::Particles p;
+  std::uniform_real_distribution<double> radius(0.8e-3, 1.5e-3);
+  for (int i = 0; i < 6000; ++i)   // everywhere but the top third, which stays empty
+    p.add(test::uniformPoint(rng, test::gridLo(g), Vec3(0.015, 0.15, 0.3)), Vec3::Zero(), radius(rng));
+  std::vector<ParticleStencil> st(p.size());
+  computeStencils(g, asConst(p.view().position), st.data());
+  std::vector<double> volume(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) volume[i] = sphereVolume(p.radius[i]);
+  std::vector<double> eps(g.numCells()), tau(9 * g.numCells()), f(3 * g.numCells());
+  mapSolidsFraction(g, st.data(), {volume.data(), volume.size()}, eps.data());
+  std::normal_distribution<double> n(0.0, 10.0);
+  for (std::size_t c = 0; c < g.numCells(); ++c) {
+    Mat3 t;
+    for (int k = 0; k < 9; ++k) t.data()[k] = n(rng);
+    setStress(tau, c, 0.5 * (t + t.transpose()));
+  }
+  viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::AdjacentCell, f.data());
+  Vec3 cellSum = Vec3::Zero(), particleSum = Vec3::Zero();
+  double scale = 0.0;
+  for (std::size_t c = 0; c < g.numCells(); ++c) {
+    cellSum += cellForce(f, c);
+    scale += cellForce(f, c).norm();
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) particleSum += viscousParticleForce(g, st[i], volume[i], eps.data(), f.data());
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT((particleSum - cellSum).norm(), 1e-12 * scale);
+}
+
+TEST(CollisionUpdate, PressurePartPushesAParticleOutOfADenseRegion) {
+  // p_s and eps_s rise with x; a particle moving up the gradient (towards denser packing) is pushed back.
+  const Grid g({0, 0, 0}, {0.05, 0.05, 0.05}, {5, 5, 5});
+  std::vector<double> eps(g.numCells()), p(g.numCells()), us(3 * g.numCells(), 0.0), f(3 * g.numCells(), 0.0);
+  for (std::size_t c = 0; c < g.numCells(); ++c) {
+    eps[c] = 0.3 + 5.0 * g.cellCentre(c)[0];   // 0.325 .. 0.525
+    p[c] = 1000.0 * g.cellCentre(c)[0];        // grad p = (1000, 0, 0) Pa/m
+  }
+  FaceVectorField gp, ge;
+  gp.resize(g);
+  ge.resize(g);
+  faceGradient(g, p.data(), gp);
+  faceGradient(g, eps.data(), ge);
+  CollisionFields fields;
+  fields.epsS = eps.data();
+  fields.solidsVelocity = us.data();
+  fields.viscousForce = f.data();
+  gp.pointers(fields.pressureGradient);
+  ge.pointers(fields.epsGradient);
+  const Vec3 x(0.025, 0.025, 0.025);
+  const ParticleStencil s = computeStencil(g, x.data());
+  const double volume = sphereVolume(1.25e-3), mass = 2526.0 * volume, dt = 2e-4;
+  CollisionOptions opt;
+  const ParticleCollision towards = collisionUpdate(g, s, fields, Vec3(1.0, 0.0, 0.0), mass, volume, dt, opt);
+  EXPECT_NEAR(towards.pressureChange[0], -dt * 1000.0 / (2526.0 * 0.425), 1e-12);   // eq. 26, not limited
+  EXPECT_FALSE(towards.limited);
+  EXPECT_EQ(towards.viscousChange, Vec3::Zero());
+  const ParticleCollision slow = collisionUpdate(g, s, fields, Vec3(1e-6, 0.0, 0.0), mass, volume, dt, opt);
+  EXPECT_TRUE(slow.limited);
+  EXPECT_NEAR(slow.pressureChange[0], -1.97e-6, 1e-18);   // eq. 27: -(1+e)|u| du_rel/|du_rel|
+  const ParticleCollision away = collisionUpdate(g, s, fields, Vec3(-1.0, 0.0, 0.0), mass, volume, dt, opt);
+  EXPECT_TRUE(away.wrongDirection);
+  EXPECT_EQ(away.pressureChange, Vec3::Zero());
+}
+
+}  // namespace
+}  // namespace cpm
