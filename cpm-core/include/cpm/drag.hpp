@@ -61,7 +61,8 @@ class DragLaw {
 // kochhill, beetstra (case, '-' and '_' are ignored: "Wen-Yu" works).
 const std::vector<std::string>& dragLawNames();
 // Throws std::invalid_argument listing the valid names for an unknown name.
-std::unique_ptr<DragLaw> makeDragLaw(const std::string& name, const DragParameters& parameters = {});
+constexpr const char* kDefaultDragLaw = "gidaspow";
+std::unique_ptr<DragLaw> makeDragLaw(const std::string& name = kDefaultDragLaw, const DragParameters& parameters = {});
 
 // Wen-Yu single-particle drag coefficient Cd(Re) (section 3), Cd = 0.44 for
 // Re >= reSwitch. Returns +inf at Re = 0.
