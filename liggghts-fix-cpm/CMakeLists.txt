@@ -96,9 +96,17 @@ foreach(hdr IN LISTS LIGGGHTS_EXTENDED_STYLE_HEADERS)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CPM_STYLE_HEADERS})
 
-set(_ligg_style_sources ${LIGGGHTS_STYLE_DEPENDENT_SOURCES})
-list(REMOVE_ITEM _ligg_style_sources main.cpp)
-list(TRANSFORM _ligg_style_sources PREPEND "${LIGGGHTS_SRC}/")
+# The style-dependent LIGGGHTS sources are compiled from copies placed next to
+# the generated style headers: a quoted #include looks in the including file's
+# own folder first, so compiled in place they would see LIGGGHTS' unextended
+# style_fix.h whatever the include path says. (Copies in the build tree only.)
+set(_ligg_style_sources)
+foreach(src IN LISTS LIGGGHTS_STYLE_DEPENDENT_SOURCES)
+  if(NOT src STREQUAL "main.cpp")
+    configure_file("${LIGGGHTS_SRC}/${src}" "${_gen}/${src}" COPYONLY)
+    list(APPEND _ligg_style_sources "${_gen}/${src}")
+  endif()
+endforeach()
 set_source_files_properties(${_ligg_style_sources} PROPERTIES
   COMPILE_OPTIONS "${LIGGGHTS_CXX_FLAGS}"
   COMPILE_DEFINITIONS "${LIGGGHTS_DEFINITIONS}")

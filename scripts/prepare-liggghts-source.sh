@@ -55,7 +55,7 @@ if [ -n "$EXISTING_TREE" ]; then
   mkdir -p "$tmp/src"
   cp -a "$EXISTING_TREE/src/." "$tmp/src/"
 else
-  tar -xJf "$tarball" -C "$tmp" --strip-components=1 LIGGGHTS-PUBLIC-3.8.0/src
+  tar --no-same-owner -xJf "$tarball" -C "$tmp" --strip-components=1 LIGGGHTS-PUBLIC-3.8.0/src
 fi
 for p in "$PATCH_DIR"/*.patch; do
   if patch -d "$tmp" -p1 -R --dry-run -s -f < "$p" >/dev/null 2>&1; then

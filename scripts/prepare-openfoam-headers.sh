@@ -47,7 +47,7 @@ tmp=$(mktemp -d "$CACHE_DIR/.openfoam-tmp.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 members=("$TOP/wmake" "$TOP/etc")
 for lib in $LIBS; do members+=("$TOP/src/$lib"); done
-tar -xjf "$tarball" -C "$tmp" --strip-components=1 "${members[@]}"
+tar --no-same-owner -xjf "$tarball" -C "$tmp" --strip-components=1 "${members[@]}"
 for lib in $LIBS; do
   ( cd "$tmp/src/$lib" && WM_PROJECT_DIR="$tmp" WM_DIR="$tmp/wmake" \
       sh "$tmp/wmake/wmakeLnInclude" -u . >/dev/null 2>&1 ) || die "wmakeLnInclude failed for $lib"

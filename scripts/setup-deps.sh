@@ -14,6 +14,18 @@ PACKAGES=(
   python3-numpy python3-matplotlib
 )
 
+LOG_DIR=${CFDCPM_CACHE:-$HOME/.cache/cfd-cpm}/logs
+mkdir -p "$LOG_DIR"
+LOG=$LOG_DIR/setup-deps.log
+# apt is verbose: its output goes to the log; on failure the tail is shown.
+run_logged() {
+  if ! "$@" >>"$LOG" 2>&1; then
+    echo "[setup] FAILED: $*  (last lines of $LOG:)" >&2
+    tail -n 25 "$LOG" >&2
+    exit 1
+  fi
+}
+
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
@@ -44,11 +56,11 @@ if ! ls /var/lib/apt/lists/*_source_Sources* >/dev/null 2>&1; then need_update=1
 
 if [ "${#missing[@]}" -gt 0 ] || [ "$need_update" -eq 1 ]; then
   echo "[setup] apt-get update"
-  $SUDO apt-get update -qq
+  run_logged $SUDO apt-get update
 fi
 if [ "${#missing[@]}" -gt 0 ]; then
-  echo "[setup] installing: ${missing[*]}"
-  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "[setup] installing: ${missing[*]} (log: $LOG)"
+  run_logged $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "[setup] all Debian packages present"
 fi

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include <algorithm>
 #include <cstdio>
 
 #include "atom.h"
@@ -31,6 +32,22 @@ FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 
   time_integrate = 1;   // the fix is the integrator; see checkNoOtherIntegrator()
   resolveGridBounds();
+  useCellSizeForAtomSorting();
+}
+
+// Without a pair style the neighbour cutoff is 0, and LIGGGHTS' atom sorting
+// (bin size = half the cutoff) stops with "bin size = 0.0". Sorting by CPM
+// cell keeps the particles of a cell close in memory, which the cell loops
+// like. An `atom_modify sort` after the fix overrides this.
+void FixCPM::useCellSizeForAtomSorting()
+{
+  if (atom->sortfreq <= 0) return;   // sorting switched off by the user
+  double minCell = 1e300;
+  for (int d = 0; d < 3; ++d)
+    minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+  std::string freq = std::to_string(atom->sortfreq), bin = std::to_string(minCell);
+  char *sortArgs[] = {const_cast<char *>("sort"), &freq[0], &bin[0]};
+  atom->modify_params(3, sortArgs);
 }
 
 FixCPM::~FixCPM() {}

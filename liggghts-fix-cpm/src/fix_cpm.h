@@ -37,6 +37,7 @@ class FixCPM : public Fix {
   double gridLo_[3], gridHi_[3];   // grid bounds actually used
 
   void resolveGridBounds();
+  void useCellSizeForAtomSorting();
   void checkGridCoversBox();
   void checkNoOtherIntegrator();
   void checkParticlesFitCells();

@@ -1,0 +1,84 @@
+# Tests. Labels:  unit         fast, no MPI launch (seconds in all)
+#                 integration  runs the built liggghts / OpenFOAM apps under mpirun
+#                 errors       (also integration) bad input gets a message that names it
+# Fast loop:  ctest --test-dir build -L unit
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(test_fix_cpm_options unit/test_fix_cpm_options.cpp)
+target_link_libraries(test_fix_cpm_options PRIVATE cpm_fix_options GTest::gtest_main)
+gtest_discover_tests(test_fix_cpm_options PROPERTIES LABELS unit)
+
+set(CHECK_RUN "${CMAKE_CURRENT_SOURCE_DIR}/integration/check-run.sh")
+set(TEST_WORK "${CMAKE_CURRENT_BINARY_DIR}/work")
+set(CPM_BOX_TEMPLATE "${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.cpm_box.template")
+set(LIGGGHTS_EXE $<TARGET_FILE:liggghts_bin>)
+
+# cpm_box_test(NAME LABELS NP <check-run options>...): the box template with fix cpm.
+function(cpm_box_test name labels np)
+  add_test(NAME ${name}
+    COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/${name} --template ${CPM_BOX_TEMPLATE}
+            --set BOUNDARY=f\ f\ f --set FILL_HEIGHT=0.008 --set DIAMETER=0.001 --set RUN_STEPS=0
+            ${ARGN} -- ${LIGGGHTS_EXE} -echo screen -in in.test)
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 120 PROCESSORS ${np})
+endfunction()
+
+# ---- LIGGGHTS with fix cpm ------------------------------------------------
+add_test(NAME liggghts_help_lists_fix_cpm
+  COMMAND bash -c "'${LIGGGHTS_EXE}' -h | sed -n '/^. Fix styles/,/^. Compute styles/p' | grep -qw cpm")
+set_tests_properties(liggghts_help_lists_fix_cpm PROPERTIES LABELS integration)
+
+foreach(np 1 2)
+  cpm_box_test(liggghts_fix_cpm_run0_np${np} integration ${np}
+    --set FIX_CPM_ARGS=cells\ 4\ 4\ 8
+    --expect "Loop time of" --reject "ERROR")
+endforeach()
+
+# Until the particle dynamics land (issue 4), a run that needs them must stop.
+cpm_box_test(liggghts_fix_cpm_steps_not_implemented "integration;errors" 1
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8 --set RUN_STEPS=10 --fail
+  --expect "ERROR: fix cpm: CPM particle dynamics is not implemented yet")
+
+# ---- bad input: each error names the problem ------------------------------
+function(cpm_error_test name expected)
+  cpm_box_test(liggghts_fix_cpm_error_${name} "integration;errors" 1 ${ARGN} --fail --expect "${expected}")
+endfunction()
+cpm_error_test(unknown_keyword "ERROR: fix cpm: unknown keyword 'foo'"
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ foo\ 1)
+cpm_error_test(missing_cells "ERROR: fix cpm: missing required keyword 'cells nx ny nz'"
+  --set FIX_CPM_ARGS=stress\ ss)
+cpm_error_test(bad_stress_model "unknown stress model 'dem' (valid: ss, hc, lun)"
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ stress\ dem)
+cpm_error_test(bad_number "keyword 'eps_max' expects a number for eps_max, got 'high'"
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ eps_max\ high)
+cpm_error_test(zero_cells "keyword 'cells': ny must be a positive cell count, got 0"
+  --set FIX_CPM_ARGS=cells\ 4\ 0\ 8)
+cpm_error_test(grid_not_covering_box "fix cpm: grid bounds z [0, 0.01] do not cover the simulation box z [0, 0.02]"
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ bounds\ 0\ 0.01\ 0\ 0.01\ 0\ 0.01)
+cpm_error_test(periodic_box "fix cpm: the box is periodic in x"
+  --set BOUNDARY=p\ f\ f --set FIX_CPM_ARGS=cells\ 4\ 4\ 8)
+cpm_error_test(particle_larger_than_cell "fix cpm: particle diameter 0.004 is larger than the smallest cell size 0.0025"
+  --set DIAMETER=0.004 --set FILL_HEIGHT=0.002 --set FIX_CPM_ARGS=cells\ 4\ 4\ 8)
+cpm_error_test(with_nve_sphere "fix cpm integrates the particles itself: fix nve (nve/sphere) acts on the same atoms"
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8 --set EXTRA_AFTER=fix\ nve\ all\ nve/sphere)
+cpm_error_test(coupled_without_arrays "fix cpm: 'gas coupled' needs the per-atom scalar 'Ksl'"
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ gas\ coupled)
+
+# ---- OpenFOAM application with LIGGGHTS in-process ------------------------
+if(TARGET cpmCouplingCheck)
+  set(SMOKE_CASE "${PROJECT_SOURCE_DIR}/cases/smoke")
+  foreach(np 1 2)
+    set(_pre --pre "blockMesh > log.blockMesh 2>&1")
+    set(_par)
+    if(np GREATER 1)
+      list(APPEND _pre --pre "decomposePar -force > log.decomposePar 2>&1")
+      set(_par -parallel)
+    endif()
+    add_test(NAME openfoam_coupling_check_np${np}
+      COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/openfoam_coupling_check_np${np}
+              --copy ${SMOKE_CASE}/CFD --copy ${SMOKE_CASE}/DEM --cwd CFD ${_pre}
+              --expect "cpmCouplingCheck: mesh cells 128, particles 100, ranks ${np}" --expect "End"
+              -- $<TARGET_FILE:cpmCouplingCheck> ${_par})
+    set_tests_properties(openfoam_coupling_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
+  endforeach()
+endif()

@@ -1,0 +1,129 @@
+// Unit tests of the `fix cpm` argument parser (no LIGGGHTS needed).
+#include "fix_cpm_options.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using cfdcpm::FixCpmOptions;
+using cfdcpm::parseFixCpmOptions;
+
+namespace {
+
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> out;
+  std::string w;
+  for (char c : line) {
+    if (c == ' ') {
+      if (!w.empty()) out.push_back(w);
+      w.clear();
+    } else {
+      w += c;
+    }
+  }
+  if (!w.empty()) out.push_back(w);
+  return out;
+}
+
+// The message of the invalid_argument thrown for `line`, or "" if none.
+std::string errorOf(const std::string& line) {
+  try {
+    parseFixCpmOptions(words(line));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(FixCpmOptions, DefaultsAreTable3) {
+  const FixCpmOptions o = parseFixCpmOptions(words("cells 3 15 45"));
+  EXPECT_EQ(o.cells[0], 3);
+  EXPECT_EQ(o.cells[1], 15);
+  EXPECT_EQ(o.cells[2], 45);
+  EXPECT_TRUE(o.boundsFromBox);
+  EXPECT_EQ(o.stressModel, "ss");
+  EXPECT_DOUBLE_EQ(o.epsMax, 0.64);
+  EXPECT_DOUBLE_EQ(o.hcPressure, 10.0);
+  EXPECT_DOUBLE_EQ(o.hcExponent, 2.0);
+  EXPECT_DOUBLE_EQ(o.ssFr, 0.05);
+  EXPECT_DOUBLE_EQ(o.ssR, 2.0);
+  EXPECT_DOUBLE_EQ(o.ssS, 3.0);
+  EXPECT_DOUBLE_EQ(o.ssEpsMin, 0.5);
+  EXPECT_DOUBLE_EQ(o.ssPhiDeg, 28.0);
+  EXPECT_DOUBLE_EQ(o.restitution, 0.97);
+  EXPECT_EQ(o.limiter, "absolute");
+  EXPECT_TRUE(o.correctedPositionUpdate);
+  EXPECT_FALSE(o.coupled);
+  for (const auto& w : o.walls) {
+    EXPECT_DOUBLE_EQ(w.restitution, 0.97);
+    EXPECT_DOUBLE_EQ(w.friction, 0.35);
+    EXPECT_DOUBLE_EQ(w.tangentialRestitution, 0.0);
+  }
+}
+
+TEST(FixCpmOptions, ParsesEveryKeyword) {
+  const FixCpmOptions o = parseFixCpmOptions(words(
+      "cells 2 3 4 bounds 0 1 0 2 -1 3 stress hc eps_max 0.62 delta 1e-6 hc_pstar 20 hc_beta 3 "
+      "ss_fr 0.1 ss_r 2.5 ss_s 4 ss_eps_min 0.45 ss_phi 30 restitution 0.9 limiter relative "
+      "position_update verlet wall all 0.8 0.2 0.1 wall zlo 0.5 0.6 0.0 gas coupled vtk 100 out/cells"));
+  EXPECT_FALSE(o.boundsFromBox);
+  EXPECT_DOUBLE_EQ(o.bounds[4], -1.0);
+  EXPECT_DOUBLE_EQ(o.bounds[5], 3.0);
+  EXPECT_EQ(o.stressModel, "hc");
+  EXPECT_DOUBLE_EQ(o.epsMax, 0.62);
+  EXPECT_DOUBLE_EQ(o.delta, 1e-6);
+  EXPECT_DOUBLE_EQ(o.hcPressure, 20.0);
+  EXPECT_DOUBLE_EQ(o.hcExponent, 3.0);
+  EXPECT_DOUBLE_EQ(o.ssFr, 0.1);
+  EXPECT_DOUBLE_EQ(o.ssR, 2.5);
+  EXPECT_DOUBLE_EQ(o.ssS, 4.0);
+  EXPECT_DOUBLE_EQ(o.ssEpsMin, 0.45);
+  EXPECT_DOUBLE_EQ(o.ssPhiDeg, 30.0);
+  EXPECT_DOUBLE_EQ(o.restitution, 0.9);
+  EXPECT_EQ(o.limiter, "relative");
+  EXPECT_FALSE(o.correctedPositionUpdate);
+  EXPECT_TRUE(o.coupled);
+  EXPECT_EQ(o.vtkEvery, 100);
+  EXPECT_EQ(o.vtkPrefix, "out/cells");
+  EXPECT_DOUBLE_EQ(o.walls[cfdcpm::XLO].restitution, 0.8);
+  EXPECT_DOUBLE_EQ(o.walls[cfdcpm::ZLO].restitution, 0.5);   // per-wall overrides "all"
+  EXPECT_DOUBLE_EQ(o.walls[cfdcpm::ZLO].friction, 0.6);
+  EXPECT_DOUBLE_EQ(o.walls[cfdcpm::ZHI].friction, 0.2);
+}
+
+TEST(FixCpmOptions, ErrorsNameTheProblem) {
+  struct Case { const char* line; const char* expected; };
+  const Case cases[] = {
+      {"", "missing required keyword 'cells"},
+      {"cells 3 15", "keyword 'cells' is missing its value (nz)"},
+      {"cells 3 0 45", "must be a positive cell count"},
+      {"cells 3 -2 45", "must be a positive cell count"},
+      {"cells 3 x 45", "expects an integer for ny, got 'x'"},
+      {"cells 3 15 45 foo 1", "unknown keyword 'foo'"},
+      {"cells 3 15 45 stress dem", "unknown stress model 'dem' (valid: ss, hc, lun)"},
+      {"cells 3 15 45 eps_max 1.5", "eps_max = 1.5"},
+      {"cells 3 15 45 eps_max nan", "expects a number for eps_max"},
+      {"cells 3 15 45 restitution abc", "keyword 'restitution' expects a number"},
+      {"cells 3 15 45 bounds 0 1 2 1 0 1", "yhi must be larger than ylo"},
+      {"cells 3 15 45 limiter minmod", "unknown limiter 'minmod' (valid: absolute, relative)"},
+      {"cells 3 15 45 wall top 0.9 0.3 0", "unknown wall 'top'"},
+      {"cells 3 15 45 gas fluid", "unknown gas mode 'fluid' (valid: none, coupled)"},
+      {"cells 3 15 45 ss_eps_min 0.7", "ss_eps_min (0.700000) must be below eps_max"},
+      {"cells 3 15 45 vtk -1 out", "keyword 'vtk' expects a non-negative step count"},
+  };
+  for (const Case& c : cases) {
+    const std::string msg = errorOf(c.line);
+    EXPECT_NE(msg.find(c.expected), std::string::npos)
+        << "input: '" << c.line << "'\n got: '" << msg << "'\n want substring: '" << c.expected << "'";
+    EXPECT_EQ(msg.rfind("fix cpm: ", 0), 0u) << msg;
+  }
+}
+
+TEST(FixCpmOptions, UnknownKeywordListsValidOnes) {
+  const std::string msg = errorOf("cells 1 1 1 bogus");
+  for (const auto& k : cfdcpm::fixCpmKeywords()) EXPECT_NE(msg.find(k), std::string::npos) << k;
+}
