@@ -10,7 +10,7 @@
 namespace cpm {
 
 void CellFields::resize(std::size_t n) {
-  for (auto* scalar : {&epsS, &mass, &count, &theta, &pressure, &strainRate}) scalar->assign(n, 0.0);
+  for (auto* scalar : {&epsS, &bulkDensity, &mass, &count, &theta, &pressure, &strainRate, &viscousCoefficient}) scalar->assign(n, 0.0);
   for (auto* vec : {&solidsVelocity, &centreOfMass, &meanVelocity, &viscousForce}) vec->assign(3 * n, 0.0);
   for (auto* tensor : {&velocityGradient, &viscousStress}) tensor->assign(9 * n, 0.0);
 }
@@ -128,6 +128,7 @@ void finaliseCellStatistics(const Grid& grid, const double* sums, const Statisti
     const double* sum = sums + c * kCellSumStride;
     out.epsS[c] = sum[kMappedVolume] * invCellVolume;   // eq. 18
     const double mappedMass = sum[kMappedMass];
+    out.bulkDensity[c] = mappedMass * invCellVolume;
     for (int a = 0; a < 3; ++a)   // U_s,c, section 7a [choice]: mass-weighted mapped mean
       out.solidsVelocity[3 * c + a] = mappedMass > 0.0 ? sum[kMappedMomentum + a] / mappedMass : 0.0;
 

@@ -91,6 +91,24 @@ inline const double* faceStress(const double* tau, std::ptrdiff_t inside, std::p
 
 }  // namespace
 
+std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells) {
+  if (!(maxDiffusionNumber > 0.0)) return 0;
+  double inverseSquares = 0.0;
+  for (int a = 0; a < 3; ++a) inverseSquares += 1.0 / (grid.spacing(a) * grid.spacing(a));
+  const double factor = maxDiffusionNumber / (dt * inverseSquares);
+  std::size_t capped = 0;
+  for (std::size_t c = 0; c < cells.numCells(); ++c) {
+    const double cap = factor * cells.bulkDensity[c];   // [choice]: nu dt sum 1/h^2 <= maxDiffusionNumber
+    const double coefficient = cells.viscousCoefficient[c];
+    if (!(coefficient > cap)) continue;
+    const double scale = cap / coefficient;
+    for (int k = 0; k < 9; ++k) cells.viscousStress[9 * c + k] *= scale;
+    cells.viscousCoefficient[c] = cap;
+    ++capped;
+  }
+  return capped;
+}
+
 void viscousCellForces(const Grid& grid, const double* tau, const double* epsS, WallFaceStress wall, double* force) {
   const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
   const std::ptrdiff_t stride[3] = {1, n[0], std::ptrdiff_t(n[0]) * n[1]};

@@ -47,6 +47,7 @@ void Stepper::accumulate(const ParticleArrays& p) {
 void Stepper::finalise() {
   finaliseCellStatistics(grid_, cellSums_.data(), options_.statistics, cells_);   // sections 4, 5 (b)
   evaluateCellStress(*stress_, cells_);                                           // section 6
+  viscousCapped_ = capViscousStress(grid_, options_.dt, options_.collision.maxViscousDiffusionNumber, cells_);
   faceGradient(grid_, cells_.pressure.data(), pressureGradient_);                 // section 7a
   faceGradient(grid_, cells_.epsS.data(), epsGradient_);
   viscousCellForces(grid_, cells_.viscousStress.data(), cells_.epsS.data(), options_.collision.wallStress,
@@ -88,6 +89,7 @@ StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forc
   finishVerlet(p, forcing);
   StepReport report = applyCollisions(p);
   report.wallCollisions = applyWalls(p);
+  report.viscousCappedCells = viscousCapped_;
   return report;
 }
 

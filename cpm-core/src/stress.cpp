@@ -101,7 +101,9 @@ void evaluateCellStress(const StressModel& model, CellFields& cells) {
     const double p = model.pressure(cells.epsS[c], cells.theta[c]);
     cells.pressure[c] = p;
     cells.strainRate[c] = std::sqrt(sDotS);
-    Eigen::Map<RowMat3>(&cells.viscousStress[9 * c]) = model.viscousCoefficient(p, sDotS, cells.theta[c]) * s;
+    const double coefficient = model.viscousCoefficient(p, sDotS, cells.theta[c]);   // 2 eps_s mu_s
+    cells.viscousCoefficient[c] = coefficient;
+    Eigen::Map<RowMat3>(&cells.viscousStress[9 * c]) = coefficient * s;
   }
 }
 

@@ -193,6 +193,22 @@ TEST(ViscousForce, ParticleForcesSumToCellForces) {
   EXPECT_LT((particleSum - cellSum).norm(), 1e-12 * scale);
 }
 
+TEST(ViscousForce, StabilityCapLimitsOnlyExcessiveCoefficients) {
+  const Grid g = test::table3Grid();   // h = 5, 10, 10 mm: sum 1/h^2 = 60000 / m^2
+  CellFields cells(g.numCells());
+  cells.bulkDensity.assign(g.numCells(), 0.6 * 2526.0);
+  cells.viscousCoefficient[0] = 1e20;   // an over-packed SS cell
+  cells.viscousCoefficient[1] = 1.0;
+  for (int k = 0; k < 9; ++k) cells.viscousStress[k] = cells.viscousStress[9 + k] = k;
+  for (int k = 0; k < 9; ++k) cells.viscousStress[k] *= 1e20;
+  EXPECT_EQ(capViscousStress(g, 2e-4, 0.25, cells), 1u);
+  const double cap = 0.25 * 0.6 * 2526.0 / (2e-4 * 60000.0);
+  EXPECT_NEAR(cells.viscousCoefficient[0], cap, 1e-12 * cap);
+  EXPECT_NEAR(cells.viscousStress[5], 5.0 * cap, 1e-9 * cap);
+  EXPECT_EQ(cells.viscousCoefficient[1], 1.0);
+  EXPECT_EQ(cells.viscousStress[9 + 5], 5.0);
+}
+
 TEST(CollisionUpdate, PressurePartPushesAParticleOutOfADenseRegion) {
   // p_s and eps_s rise with x; a particle moving up the gradient (towards denser packing) is pushed back.
   const Grid g({0, 0, 0}, {0.05, 0.05, 0.05}, {5, 5, 5});

@@ -90,6 +90,7 @@ struct CellFields {
 
   std::vector<double> epsS;              // eq. 18
   std::vector<double> solidsVelocity;    // U_s,c = sum w m u / sum w m (3), [choice] mapped mean
+  std::vector<double> bulkDensity;       // rho_p eps_s = sum w m / V_cell (mapped solids mass per volume)
   std::vector<double> mass;              // M (particles with centre in c)
   std::vector<double> count;             // N
   std::vector<double> centreOfMass;      // R_cm (3)
@@ -99,6 +100,7 @@ struct CellFields {
   // Section 6, from evaluateCellStress:
   std::vector<double> pressure;          // p_s
   std::vector<double> strainRate;        // |S| = sqrt(S:S)
+  std::vector<double> viscousCoefficient;  // 2 eps_s mu_s [Pa s] (after the stability cap, section 7b)
   std::vector<double> viscousStress;     // tau = 2 eps_s mu_s S (9), tension positive
   // Section 7b: Gauss-theorem viscous cell force F_c (3)
   std::vector<double> viscousForce;

@@ -34,6 +34,11 @@ struct CollisionOptions {
   WallFaceStress wallStress = WallFaceStress::AdjacentCell;
   bool pressurePart = true;                  // apply du_I' (section 7a)
   bool viscousPart = true;                   // apply du_II (section 7b)
+  // [choice] stability cap of the explicit viscous update (section 7b): the
+  // cell coefficient 2 eps_s mu_s is limited so that the diffusion number
+  // (2 eps_s mu_s / (rho_p eps_s)) dt sum_a 1/h_a^2 stays <= this. Only
+  // over-packed cells (where SS's p_c diverges) reach it. <= 0: no cap.
+  double maxViscousDiffusionNumber = 0.25;
 };
 
 // A field on the faces of one grid: component a on the a-faces (grid.hpp).
@@ -61,6 +66,11 @@ struct LimitedCorrection {
 };
 LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity, const Vec3& relativeVelocity,
                                           const Vec3& gradEpsS, double restitution, LimiterVariant limiter);
+
+// Section 7b [choice]: caps viscousCoefficient (and scales viscousStress)
+// at maxDiffusionNumber * bulkDensity / (dt sum_a 1/h_a^2). Returns the
+// number of cells capped.
+std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells);
 
 // Section 7b, eq. 28: F_c = sum_faces tau_f . S_f with face stress the mean of
 // the two neighbouring cells' tau (9 per cell, row-major); cells without

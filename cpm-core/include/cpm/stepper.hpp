@@ -47,6 +47,7 @@ struct StepReport {
   std::size_t limitedCorrections = 0;   // particles whose du_I was cut by MinMod (eq. 27)
   std::size_t wrongDirection = 0;       // particles moving away from denser packing: du_I' = 0
   std::size_t wallCollisions = 0;       // section 9 collisions
+  std::size_t viscousCappedCells = 0;   // cells whose viscous coefficient hit the stability cap
 };
 
 class Stepper {
@@ -90,6 +91,7 @@ class Stepper {
   std::vector<double> cellSums_;
   CellFields cells_;
   FaceVectorField pressureGradient_, epsGradient_;
+  std::size_t viscousCapped_ = 0;
   std::vector<ParticleStencil> stencils_;   // per particle, at the drifted positions
   std::vector<double> volume_;              // V_i
   std::vector<double> halfStepVelocity_;    // v(t+dt/2), for the corrected position update
