@@ -24,12 +24,12 @@ void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double
   using namespace cellsum;
   // Mapped part, section 4 / eq. 18: volume, mass and momentum with weights w_ic.
   const double mapped[5] = {volume, mass, mass * u[0], mass * u[1], mass * u[2]};
-  mapComponents(grid, s, mapped, 5, sums + kMappedVolume, kCellSumStride);
+  mapFixed<5, kCellSumStride>(grid, s, mapped, sums + kMappedVolume);
 
   // Statistics part, section 5: moments about the home cell's centre.
   double* cell = sums + static_cast<std::size_t>(s.homeCell) * kCellSumStride;
-  const Vec3 centre = grid.cellCentre(s.homeCell);
-  const double d[3] = {r[0] - centre[0], r[1] - centre[1], r[2] - centre[2]};
+  double d[3];
+  for (int a = 0; a < 3; ++a) d[a] = r[a] - grid.cellCentreCoordinate(a, s.axis[a].cell);
   cell[kMass] += mass;
   cell[kCount] += 1.0;
   for (int a = 0; a < 3; ++a) {

@@ -142,25 +142,55 @@ Vec3 viscousParticleForce(const Grid& grid, const ParticleStencil& s, double par
   return f;
 }
 
+void CollisionFieldStorage::pack(const Grid& grid, const CellFields& cells, const FaceVectorField& pressureGradient,
+                                 const FaceVectorField& epsGradient) {
+  cell.resize(kCollisionCellStride * grid.numCells());
+  const double invCellVolume = 1.0 / grid.cellVolume();
+  for (std::size_t c = 0; c < grid.numCells(); ++c) {
+    double* out = &cell[kCollisionCellStride * c];
+    const double eps = cells.epsS[c];
+    const double perVolume = eps > 0.0 ? invCellVolume / eps : 0.0;   // eq. 29: 1 / (eps_s,c V_cell)
+    out[0] = eps;
+    for (int a = 0; a < 3; ++a) {
+      out[1 + a] = cells.solidsVelocity[3 * c + a];
+      out[4 + a] = cells.viscousForce[3 * c + a] * perVolume;
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    face[a].resize(kCollisionFaceStride * grid.numFaces(a));
+    for (std::size_t f = 0; f < grid.numFaces(a); ++f) {
+      face[a][2 * f] = pressureGradient.component[a][f];
+      face[a][2 * f + 1] = epsGradient.component[a][f];
+    }
+  }
+}
+
 ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, const CollisionFields& fields,
                                   const Vec3& velocity, double mass, double volume, double dt,
                                   const CollisionOptions& options) {
+  // One pass over the corners: eps_s|_i, sum_c w_ic U_s,c and sum_c w_ic F_c / (eps_s,c V_cell).
+  double atParticle[kCollisionCellStride];
+  interpolateFixed<kCollisionCellStride>(grid, s, fields.cell, atParticle);
   ParticleCollision out;
   if (options.pressurePart) {
-    const Vec3 gradP = interpolateFaceVector(grid, s, fields.pressureGradient);
-    const Vec3 gradEps = interpolateFaceVector(grid, s, fields.epsGradient);
-    const double epsAtParticle = std::max(interpolateScalar(grid, s, fields.epsS), 1e-12);
+    Vec3 gradP = Vec3::Zero(), gradEps = Vec3::Zero();
+    for (int a = 0; a < 3; ++a)   // section 7a: [grad p_s]_i and [grad eps_s]_i from the faces
+      forEachFaceNode(grid, s, a, [&](std::size_t f, double w) {
+        gradP[a] += w * fields.face[a][2 * f];
+        gradEps[a] += w * fields.face[a][2 * f + 1];
+      });
+    const double epsAtParticle = std::max(atParticle[0], 1e-12);
     const double density = mass / volume;
     const Vec3 duI = -dt * gradP / (density * epsAtParticle);   // eq. 26
-    const Vec3 relative = velocity - interpolateVec3(grid, s, fields.solidsVelocity);   // du_rel, section 7a
+    const Vec3 relative = velocity - Vec3(atParticle[1], atParticle[2], atParticle[3]);   // du_rel, section 7a
     const LimitedCorrection limited =
         limitPressureCorrection(duI, velocity, relative, gradEps, options.restitution, options.limiter);
     out.pressureChange = limited.velocityChange;
     out.limited = limited.limited;
     out.wrongDirection = limited.wrongDirection;
   }
-  if (options.viscousPart)   // eq. 30: du_II = dt F_i / m_i
-    out.viscousChange = dt / mass * viscousParticleForce(grid, s, volume, fields.epsS, fields.viscousForce);
+  if (options.viscousPart)   // eqs. 29-30: du_II = dt F_i / m_i, F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell)
+    out.viscousChange = dt * volume / mass * Vec3(atParticle[4], atParticle[5], atParticle[6]);
   return out;
 }
 

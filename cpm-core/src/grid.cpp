@@ -17,6 +17,7 @@ Grid::Grid(const std::array<double, 3>& lo, const std::array<double, 3>& hi, con
     if (cells[a] < 1)
       throw std::invalid_argument(std::string("cpm::Grid: need at least one cell along ") + axisName[a]);
     h_[a] = (hi[a] - lo[a]) / cells[a];
+    invH_[a] = 1.0 / h_[a];
   }
   numCells_ = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
   for (int a = 0; a < 3; ++a) faceCount_[a] = numCells_ / n_[a] * (n_[a] + 1);
@@ -54,9 +55,9 @@ inline std::int32_t foldIntoGrid(std::int32_t i, std::int32_t n) {
   return i;
 }
 
-AxisStencil axisStencil(double x, double lo, double h, std::int32_t n) {
+AxisStencil axisStencil(double x, double lo, double invH, std::int32_t n) {
   AxisStencil a;
-  double s = (x - lo) / h;   // in cell units, clamped into the grid (a NaN goes to 0)
+  double s = (x - lo) * invH;   // in cell units, clamped into the grid (a NaN goes to 0)
   if (!(s > 0.0)) s = 0.0;
   if (s > n) s = n;
   a.cell = std::min(static_cast<std::int32_t>(s), n - 1);
@@ -74,7 +75,7 @@ AxisStencil axisStencil(double x, double lo, double h, std::int32_t n) {
 
 ParticleStencil computeStencil(const Grid& grid, const double* p) {
   ParticleStencil s;
-  for (int a = 0; a < 3; ++a) s.axis[a] = axisStencil(p[a], grid.lo(a), grid.spacing(a), grid.cells(a));
+  for (int a = 0; a < 3; ++a) s.axis[a] = axisStencil(p[a], grid.lo(a), grid.inverseSpacing(a), grid.cells(a));
   s.homeCell = static_cast<std::int32_t>(grid.index(s.axis[0].cell, s.axis[1].cell, s.axis[2].cell));
   return s;
 }

@@ -10,7 +10,7 @@ namespace cpm {
 
 Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t particleCapacity)
     : grid_(grid), options_(options), stress_(makeStressModel(options.stressModel, options.stress)),
-      cellSums_(kCellSumStride * grid.numCells(), 0.0), cells_(grid.numCells()) {
+      cellSums_(kCellSumStride * grid.numCells(), 0.0), cells_(grid.numCells()), cellStart_(grid.numCells() + 1) {
   if (!(options.dt > 0.0)) throw std::invalid_argument("cpm::Stepper: dt must be positive");
   pressureGradient_.resize(grid_);
   epsGradient_.resize(grid_);
@@ -21,6 +21,7 @@ void Stepper::reserve(std::size_t n) {
   stencils_.reserve(n);
   volume_.reserve(n);
   halfStepVelocity_.reserve(3 * n);
+  order_.reserve(n);
 }
 
 void Stepper::ensureCapacity(std::size_t n) {
@@ -28,12 +29,21 @@ void Stepper::ensureCapacity(std::size_t n) {
   stencils_.resize(n);
   volume_.resize(n);
   halfStepVelocity_.resize(3 * n);
+  order_.resize(n);
+}
+
+// Counting sort of the particles by home cell: the cell sums and the cell
+// fields are then visited nearly in memory order.
+void Stepper::sortByHomeCell(std::size_t n) {
+  std::fill(cellStart_.begin(), cellStart_.end(), 0u);
+  for (std::size_t i = 0; i < n; ++i) ++cellStart_[stencils_[i].homeCell + 1];
+  for (std::size_t c = 0; c < grid_.numCells(); ++c) cellStart_[c + 1] += cellStart_[c];
+  for (std::size_t i = 0; i < n; ++i) order_[cellStart_[stencils_[i].homeCell]++] = static_cast<std::uint32_t>(i);
 }
 
 void Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing) {
   ensureCapacity(p.size());
   halfKick(p, forcing, options_.dt);                          // Table 2, step 1
-  std::copy(p.velocity.data, p.velocity.data + 3 * p.size(), halfStepVelocity_.begin());
   drift(p.position, asConst(p.velocity), options_.dt);        // Table 2, step 2
 }
 
@@ -41,7 +51,10 @@ void Stepper::accumulate(const ParticleArrays& p) {
   ensureCapacity(p.size());
   computeStencils(grid_, asConst(p.position), stencils_.data());   // section 4
   for (std::size_t i = 0; i < p.size(); ++i) volume_[i] = sphereVolume(p.radius[i]);
-  accumulateCellSums(grid_, stencils_.data(), p, {volume_.data(), p.size()}, cellSums_.data());   // section 5 (a)
+  sortByHomeCell(p.size());
+  clearCellSums(cellSums_.data(), grid_.numCells());
+  for (std::uint32_t i : order_)   // section 5 (a)
+    accumulateParticle(grid_, stencils_[i], p.position.at(i), p.velocity.at(i), p.mass[i], volume_[i], cellSums_.data());
 }
 
 void Stepper::finalise() {
@@ -52,23 +65,23 @@ void Stepper::finalise() {
   faceGradient(grid_, cells_.epsS.data(), epsGradient_);
   viscousCellForces(grid_, cells_.viscousStress.data(), cells_.epsS.data(), options_.collision.wallStress,
                     cells_.viscousForce.data());                                  // section 7b, eq. 28
+  collisionFields_.pack(grid_, cells_, pressureGradient_, epsGradient_);
 }
 
 void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forcing) {
+  // v(t+dt/2) is recorded here, not in beginStep: between the two a parallel
+  // caller (LIGGGHTS' exchange and atom sorting) may renumber the particles.
+  ensureCapacity(p.size());
+  std::copy(p.velocity.data, p.velocity.data + 3 * p.size(), halfStepVelocity_.begin());
   halfKick(p, forcing, options_.dt);   // Table 2, step 5: u'
 }
 
 StepReport Stepper::applyCollisions(const ParticleArrays& p) {
   StepReport report;
-  CollisionFields fields;
-  fields.epsS = cells_.epsS.data();
-  fields.solidsVelocity = cells_.solidsVelocity.data();
-  fields.viscousForce = cells_.viscousForce.data();
-  pressureGradient_.pointers(fields.pressureGradient);
-  epsGradient_.pointers(fields.epsGradient);
+  const CollisionFields fields = collisionFields_.view();
   const double dt = options_.dt;
   const bool corrected = options_.positionUpdate == PositionUpdate::Corrected;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::uint32_t i : order_) {
     auto u = mutableVec(p.velocity, i);
     const ParticleCollision c =
         collisionUpdate(grid_, stencils_[i], fields, u, p.mass[i], volume_[i], dt, options_.collision);

@@ -83,13 +83,23 @@ void viscousCellForces(const Grid& grid, const double* viscousStress, const doub
 Vec3 viscousParticleForce(const Grid& grid, const ParticleStencil& s, double particleVolume, const double* epsS,
                           const double* cellForce);
 
-// Everything the per-particle update reads: finalised cell and face fields.
+// Everything the per-particle update reads, packed so that one pass over the
+// 8 corners (and one per face axis) fetches it all:
+//  cell[7c .. 7c+6]   = eps_s, U_s (3), F_c / (eps_s,c V_cell) (3)   (eq. 29 per unit particle volume)
+//  face[a][2f, 2f+1]  = d p_s / d x_a, d eps_s / d x_a on face f of axis a
+constexpr int kCollisionCellStride = 7;
+constexpr int kCollisionFaceStride = 2;
 struct CollisionFields {
-  const double* epsS = nullptr;             // per cell
-  const double* solidsVelocity = nullptr;   // U_s,c, 3 per cell
-  const double* viscousForce = nullptr;     // F_c, 3 per cell
-  const double* pressureGradient[3] = {nullptr, nullptr, nullptr};   // grad p_s on faces
-  const double* epsGradient[3] = {nullptr, nullptr, nullptr};        // grad eps_s on faces
+  const double* cell = nullptr;
+  const double* face[3] = {nullptr, nullptr, nullptr};
+};
+
+// Owning storage of CollisionFields, filled from the finalised fields.
+struct CollisionFieldStorage {
+  std::vector<double> cell, face[3];
+  void pack(const Grid& grid, const CellFields& cells, const FaceVectorField& pressureGradient,
+            const FaceVectorField& epsGradient);
+  CollisionFields view() const { return {cell.data(), {face[0].data(), face[1].data(), face[2].data()}}; }
 };
 
 struct ParticleCollision {

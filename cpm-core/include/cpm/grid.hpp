@@ -26,6 +26,9 @@ class Grid {
   double lo(int axis) const { return lo_[axis]; }
   double hi(int axis) const { return hi_[axis]; }
   double spacing(int axis) const { return h_[axis]; }
+  double inverseSpacing(int axis) const { return invH_[axis]; }
+  // Coordinate along axis of the centre of cell layer i.
+  double cellCentreCoordinate(int axis, int i) const { return lo_[axis] + (i + 0.5) * h_[axis]; }
   double minSpacing() const;
   double cellVolume() const { return h_[0] * h_[1] * h_[2]; }
   // Area of one face normal to axis.
@@ -49,7 +52,7 @@ class Grid {
   }
 
  private:
-  std::array<double, 3> lo_, hi_, h_;
+  std::array<double, 3> lo_, hi_, h_, invH_;
   std::array<int, 3> n_;
   std::size_t numCells_;
   std::array<std::size_t, 3> faceCount_;

@@ -16,6 +16,23 @@ void interpolateComponents(const Grid& grid, const ParticleStencil& s, const dou
 double interpolateScalar(const Grid& grid, const ParticleStencil& s, const double* field);
 Vec3 interpolateVec3(const Grid& grid, const ParticleStencil& s, const double* field);
 
+// Compile-time-width versions of the two above, for the hot loops.
+template <int NComp>
+inline void interpolateFixed(const Grid& grid, const ParticleStencil& s, const double* field, double* out) {
+  for (int k = 0; k < NComp; ++k) out[k] = 0.0;
+  forEachCorner(grid, s, [&](std::size_t c, double w) {   // section 4, trilinear
+    const double* v = field + c * NComp;
+    for (int k = 0; k < NComp; ++k) out[k] += w * v[k];
+  });
+}
+template <int NComp, int Stride>
+inline void mapFixed(const Grid& grid, const ParticleStencil& s, const double* values, double* cellSums) {
+  forEachCorner(grid, s, [&](std::size_t c, double w) {   // section 4, inverse trilinear with folding
+    double* sum = cellSums + c * Stride;
+    for (int k = 0; k < NComp; ++k) sum[k] += w * values[k];
+  });
+}
+
 // Interpolation of a face-staggered vector (component a stored on the
 // a-faces, e.g. a face gradient; see faceGradient in collision.hpp).
 Vec3 interpolateFaceVector(const Grid& grid, const ParticleStencil& s, const double* const faceField[3]);

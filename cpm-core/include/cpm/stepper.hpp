@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +85,7 @@ class Stepper {
 
  private:
   void ensureCapacity(std::size_t particles);
+  void sortByHomeCell(std::size_t particles);
 
   Grid grid_;
   StepperOptions options_;
@@ -91,10 +93,13 @@ class Stepper {
   std::vector<double> cellSums_;
   CellFields cells_;
   FaceVectorField pressureGradient_, epsGradient_;
+  CollisionFieldStorage collisionFields_;
   std::size_t viscousCapped_ = 0;
   std::vector<ParticleStencil> stencils_;   // per particle, at the drifted positions
   std::vector<double> volume_;              // V_i
   std::vector<double> halfStepVelocity_;    // v(t+dt/2), for the corrected position update
+  std::vector<std::uint32_t> order_;        // particle indices sorted by home cell (cache locality)
+  std::vector<std::uint32_t> cellStart_;    // counting-sort offsets, numCells + 1
 };
 
 }  // namespace cpm

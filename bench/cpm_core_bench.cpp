@@ -1,0 +1,140 @@
+// cpm_core_bench: cost of one CPM particle step per particle, by phase.
+//
+// Spec section 10, Table 3: box 0.015 x 0.15 x 0.45 m on 3 x 15 x 45 cells,
+// 24,750 particles, d = 2.5 mm, rho_p = 2526 kg/m^3. The particles fill the
+// bottom third of the box, a packed bed (eps_s ~ 0.6), and settle under
+// gravity for the warm-up steps before timing. Each repeat times `steps`
+// steps phase by phase; the table gives the median over repeats.
+//
+// usage: cpm_core_bench [--particles N] [--steps S] [--repeats R] [--warmup W] [--stress ss|hc|lun]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cpm/cpm.hpp"
+
+namespace {
+
+struct Args {
+  std::size_t particles = 24750;
+  int steps = 20, repeats = 7, warmup = 100;
+  std::string stress = "ss";
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--particles") a.particles = std::strtoul(value.c_str(), nullptr, 10);
+    else if (key == "--steps") a.steps = std::atoi(value.c_str());
+    else if (key == "--repeats") a.repeats = std::atoi(value.c_str());
+    else if (key == "--warmup") a.warmup = std::atoi(value.c_str());
+    else if (key == "--stress") a.stress = value;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+      std::exit(2);
+    }
+  }
+  return a;
+}
+
+struct Bed {
+  std::vector<double> x, v, radius, mass;
+  cpm::ParticleArrays view() {
+    const std::size_t n = radius.size();
+    return {{x.data(), n}, {v.data(), n}, {radius.data(), n}, {mass.data(), n}};
+  }
+};
+
+Bed packedBed(const cpm::Grid& g, std::size_t n) {
+  const double r = 1.25e-3, rho = 2526.0, height = g.hi(2) / 3.0;
+  std::mt19937_64 rng(2020);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Bed b;
+  for (std::size_t i = 0; i < n; ++i) {
+    b.x.push_back(r + u(rng) * (g.hi(0) - 2 * r));
+    b.x.push_back(r + u(rng) * (g.hi(1) - 2 * r));
+    b.x.push_back(r + u(rng) * (height - r));
+    for (int a = 0; a < 3; ++a) b.v.push_back(0.0);
+    b.radius.push_back(r);
+    b.mass.push_back(rho * cpm::sphereVolume(r));
+  }
+  return b;
+}
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  const cpm::Grid grid({0.0, 0.0, 0.0}, {0.015, 0.15, 0.45}, {3, 15, 45});
+  cpm::StepperOptions options;
+  options.stressModel = args.stress;
+  cpm::Stepper stepper(grid, options, args.particles);
+  Bed bed = packedBed(grid, args.particles);
+  const cpm::ParticleArrays p = bed.view();
+  cpm::ParticleForcing forcing;
+  forcing.gravity = cpm::Vec3(0.0, 0.0, -9.81);
+  for (int s = 0; s < args.warmup; ++s) stepper.step(p, forcing);
+
+  const char* names[] = {"verlet half kick + drift", "map + cell sums", "finalise: statistics, stress, faces",
+                         "second kick + collision update", "walls"};
+  constexpr int kPhases = 5;
+  std::vector<double> perPhase[kPhases], total;
+  cpm::StepReport last;
+  for (int r = 0; r < args.repeats; ++r) {
+    double t[kPhases] = {0, 0, 0, 0, 0};
+    for (int s = 0; s < args.steps; ++s) {
+      const auto t0 = Clock::now();
+      stepper.beginStep(p, forcing);
+      const auto t1 = Clock::now();
+      stepper.accumulate(p);
+      const auto t2 = Clock::now();
+      stepper.finalise();
+      const auto t3 = Clock::now();
+      stepper.finishVerlet(p, forcing);
+      last = stepper.applyCollisions(p);
+      const auto t4 = Clock::now();
+      last.wallCollisions = stepper.applyWalls(p);
+      const auto t5 = Clock::now();
+      t[0] += seconds(t0, t1);
+      t[1] += seconds(t1, t2);
+      t[2] += seconds(t2, t3);
+      t[3] += seconds(t3, t4);
+      t[4] += seconds(t4, t5);
+    }
+    const double scale = 1e9 / (static_cast<double>(args.steps) * args.particles);
+    double sum = 0.0;
+    for (int k = 0; k < kPhases; ++k) {
+      perPhase[k].push_back(t[k] * scale);
+      sum += t[k] * scale;
+    }
+    total.push_back(sum);
+  }
+
+  const auto& eps = stepper.cells().epsS;
+  std::printf("cpm_core_bench: %zu particles, grid 3 x 15 x 45 (Table 3 box), stress %s, dt %g s\n", args.particles,
+              args.stress.c_str(), options.dt);
+  std::printf("  %d warm-up steps, %d repeats x %d steps; median of repeats; max eps_s %.3f\n", args.warmup,
+              args.repeats, args.steps, *std::max_element(eps.begin(), eps.end()));
+  std::printf("  last step: %zu limited corrections, %zu wall collisions\n\n", last.limitedCorrections,
+              last.wallCollisions);
+  std::printf("  %-40s %18s\n", "phase", "ns/particle-step");
+  for (int k = 0; k < kPhases; ++k) std::printf("  %-40s %18.1f\n", names[k], median(perPhase[k]));
+  std::printf("  %-40s %18.1f\n", "full CPM step", median(total));
+  const double simSecondPerWall = median(total) * 1e-9 * args.particles / options.dt;
+  std::printf("\n  = %.2f s wall per simulated second (particle side only, 1 core)\n", simSecondPerWall);
+  return 0;
+}
