@@ -76,8 +76,9 @@ void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forci
   halfKick(p, forcing, options_.dt);   // Table 2, step 5: u'
 }
 
-StepReport Stepper::applyCollisions(const ParticleArrays& p) {
+StepReport Stepper::applyCollisions(const ParticleArrays& p, ConstVec3View halfStepVelocity) {
   StepReport report;
+  const double* vHalf = halfStepVelocity.empty() ? halfStepVelocity_.data() : halfStepVelocity.data;
   const CollisionFields fields = collisionFields_.view();
   const double dt = options_.dt;
   const bool corrected = options_.positionUpdate == PositionUpdate::Corrected;
@@ -90,7 +91,7 @@ StepReport Stepper::applyCollisions(const ParticleArrays& p) {
     report.wrongDirection += c.wrongDirection;
     if (corrected) {   // eq. 20 [choice]: r^{n+1} = r^n + dt u^{n+1} = r_drifted + dt (u^{n+1} - v(t+dt/2))
       double* r = p.position.at(i);
-      for (int a = 0; a < 3; ++a) r[a] += dt * (u[a] - halfStepVelocity_[3 * i + a]);
+      for (int a = 0; a < 3; ++a) r[a] += dt * (u[a] - vHalf[3 * i + a]);
     }
   }
   return report;
@@ -98,9 +99,9 @@ StepReport Stepper::applyCollisions(const ParticleArrays& p) {
 
 std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, options_.walls, p); }
 
-StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forcing) {
+StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forcing, ConstVec3View halfStepVelocity) {
   finishVerlet(p, forcing);
-  StepReport report = applyCollisions(p);
+  StepReport report = applyCollisions(p, halfStepVelocity);
   report.wallCollisions = applyWalls(p);
   report.viscousCappedCells = viscousCapped_;
   return report;
