@@ -36,9 +36,7 @@ if(CFDCPM_BUILD_TESTS)
   enable_testing()
 endif()
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cpm-core/CMakeLists.txt" AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cpm-core/tests/CMakeLists.txt")  # TEMP until cpm-core lands
-  add_subdirectory(cpm-core)
-endif()
+add_subdirectory(cpm-core)
 if(CFDCPM_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
   add_subdirectory(bench)
 endif()

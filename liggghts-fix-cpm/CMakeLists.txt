@@ -70,8 +70,10 @@ find_package(ZLIB REQUIRED)
 # ---- our styles ----------------------------------------------------------
 set(CPM_STYLE_SOURCES
     src/fix_cpm.cpp)
-set(CPM_STYLE_SUPPORT_SOURCES
-    src/fix_cpm_options.cpp)   # no LIGGGHTS headers: also unit-tested alone
+set(CPM_STYLE_SUPPORT_SOURCES   # no LIGGGHTS headers: also unit-tested alone
+    src/fix_cpm_options.cpp
+    src/fix_cpm_stepper_options.cpp
+    src/cpm_cell_vtk.cpp)
 file(GLOB CPM_STYLE_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.h")
 
 # style_<kind>.h = LIGGGHTS' generated list + each of our headers that
@@ -120,6 +122,7 @@ add_dependencies(liggghts_core liggghts_core_build)
 
 add_library(cpm_fix_options STATIC ${CPM_STYLE_SUPPORT_SOURCES})
 target_include_directories(cpm_fix_options PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(cpm_fix_options PUBLIC cpm::core)
 
 add_library(liggghts_shared SHARED ${_ligg_style_sources} ${CPM_STYLE_SOURCES})
 set_target_properties(liggghts_shared PROPERTIES OUTPUT_NAME liggghts)
@@ -131,9 +134,6 @@ target_include_directories(liggghts_shared PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(liggghts_shared
   PRIVATE "-Wl,--whole-archive" liggghts_core "-Wl,--no-whole-archive" cpm_fix_options
   PUBLIC MPI::MPI_CXX ${_vtk_targets} JPEG::JPEG ZLIB::ZLIB)
-if(TARGET cpm::core)
-  target_link_libraries(liggghts_shared PRIVATE cpm::core)
-endif()
 add_library(liggghts::liggghts ALIAS liggghts_shared)
 
 add_executable(liggghts_bin "${LIGGGHTS_SRC}/main.cpp")

@@ -5,6 +5,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+if(NOT TARGET liggghts_bin)
+  return()   # the rest tests the LIGGGHTS and OpenFOAM sides
+endif()
+
 add_executable(test_fix_cpm_options unit/test_fix_cpm_options.cpp)
 target_link_libraries(test_fix_cpm_options PRIVATE cpm_fix_options GTest::gtest_main)
 gtest_discover_tests(test_fix_cpm_options PROPERTIES LABELS unit)

@@ -1,25 +1,47 @@
 /* ----------------------------------------------------------------------
    CFD-CPM: fix cpm (see fix_cpm.h and doc/fix_cpm.txt).
+
+   One LIGGGHTS time step with fix cpm (spec section 8, Table 2):
+     initial_integrate  half kick with f(t) (+ implicit drag), drift,
+                        walls (so that no atom leaves the box at exchange)
+     -- LIGGGHTS: exchange/reneighbour, f(t+dt) from fix gravity & coupling --
+     final_integrate    cell sums of the local atoms, MPI sum over ranks,
+                        statistics & stress, second half kick with f(t+dt),
+                        collision update, corrected position, walls
 ------------------------------------------------------------------------- */
 #include "fix_cpm.h"
 
 #include <mpi.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include <algorithm>
-#include <cstdio>
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_property_atom.h"
+#include "force.h"
 #include "modify.h"
 #include "update.h"
+
+#include "cpm/stepper.hpp"
+#include "cpm_cell_vtk.h"
+#include "fix_cpm_stepper_options.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+namespace {
+enum OutputIndex { MAX_EPS_S = 0, MEAN_THETA, LIMITED_CORRECTIONS, WALL_COLLISIONS, NUM_OUTPUTS };
+}
+
+FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), dragCoefficient_(nullptr), fluidVelocity_(nullptr), explicitForce_(nullptr),
+      maxEpsS_(0.0), meanTheta_(0.0), limitedCorrections_(0.0), wallCollisions_(0.0), stepWallCollisions_(0)
 {
   std::vector<std::string> args(arg + 3, arg + narg);
   try {
@@ -29,25 +51,16 @@ FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   }
   if (!atom->sphere_flag)
     error->all(FLERR, "fix cpm: requires atom_style sphere (per-particle radius and mass)");
+  if (igroup != 0)
+    error->all(FLERR, "fix cpm: must act on group 'all' (the CPM grid statistics take every particle)");
 
   time_integrate = 1;   // the fix is the integrator; see checkNoOtherIntegrator()
+  vector_flag = 1;      // thermo output: f_ID[1..4], see compute_vector()
+  size_vector = NUM_OUTPUTS;
+  global_freq = 1;
+  extvector = 0;
   resolveGridBounds();
   useCellSizeForAtomSorting();
-}
-
-// Without a pair style the neighbour cutoff is 0, and LIGGGHTS' atom sorting
-// (bin size = half the cutoff) stops with "bin size = 0.0". Sorting by CPM
-// cell keeps the particles of a cell close in memory, which the cell loops
-// like. An `atom_modify sort` after the fix overrides this.
-void FixCPM::useCellSizeForAtomSorting()
-{
-  if (atom->sortfreq <= 0) return;   // sorting switched off by the user
-  double minCell = 1e300;
-  for (int d = 0; d < 3; ++d)
-    minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
-  std::string freq = std::to_string(atom->sortfreq), bin = std::to_string(minCell);
-  char *sortArgs[] = {const_cast<char *>("sort"), &freq[0], &bin[0]};
-  atom->modify_params(3, sortArgs);
 }
 
 FixCPM::~FixCPM() {}
@@ -65,6 +78,21 @@ void FixCPM::resolveGridBounds()
   }
 }
 
+// Without a pair style the neighbour cutoff is 0, and LIGGGHTS' atom sorting
+// (bin size = half the cutoff) stops with "bin size = 0.0". Sorting by CPM
+// cell keeps the particles of a cell close in memory, which the cell loops
+// like. An `atom_modify sort` after the fix overrides this.
+void FixCPM::useCellSizeForAtomSorting()
+{
+  if (atom->sortfreq <= 0) return;   // sorting switched off by the user
+  double minCell = 1e300;
+  for (int d = 0; d < 3; ++d)
+    minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+  std::string freq = std::to_string(atom->sortfreq), bin = std::to_string(minCell);
+  char *sortArgs[] = {const_cast<char *>("sort"), &freq[0], &bin[0]};
+  atom->modify_params(3, sortArgs);
+}
+
 void FixCPM::init()
 {
   resolveGridBounds();   // the box may have changed since the fix was defined
@@ -72,22 +100,165 @@ void FixCPM::init()
   checkNoOtherIntegrator();
   checkParticlesFitCells();
   if (options_.coupled) checkCouplingProperties();
-
-  if (update->nsteps > 0)
-    error->all(FLERR, "fix cpm: CPM particle dynamics is not implemented yet; "
-                      "only 'run 0' (argument checks) is supported in this version");
+  buildStepper();
 }
 
-void FixCPM::setup(int) {}
+void FixCPM::reset_dt()
+{
+  buildStepper();
+}
+
+// The stepper holds dt and the particle size/density the stress models
+// need, so it is rebuilt whenever those may have changed (each run).
+void FixCPM::buildStepper()
+{
+  double local[3] = {0.0, 0.0, 0.0};   // sum of diameters, sum of densities, count
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double r = atom->radius[i];
+    local[0] += 2.0 * r;
+    local[1] += atom->rmass[i] / (4.0 / 3.0 * M_PI * r * r * r);
+    local[2] += 1.0;
+  }
+  double global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+  cfdcpm::ParticleProperties particles;
+  if (global[2] > 0) {
+    particles.meanDiameter = global[0] / global[2];
+    particles.meanDensity = global[1] / global[2];
+  }
+  try {
+    const cfdcpm::GridBox box{{gridLo_[0], gridLo_[1], gridLo_[2]}, {gridHi_[0], gridHi_[1], gridHi_[2]}};
+    stepper_ = cfdcpm::makeStepper(options_, box, update->dt, particles, atom->nmax);
+  } catch (const std::invalid_argument &e) {
+    error->all(FLERR, (std::string("fix cpm: ") + e.what()).c_str());
+  }
+}
+
+void FixCPM::setup(int)
+{
+  checkParticlesInsideGrid();
+}
+
+cpm::ParticleArrays FixCPM::particleArrays() const
+{
+  // LIGGGHTS' per-atom arrays are contiguous n x 3 blocks (memory->create),
+  // viewed in place; nlocal == 0 may leave x[0] unallocated, hence the guard.
+  const std::size_t n = atom->nlocal;
+  cpm::ParticleArrays p;
+  p.position = {n ? atom->x[0] : nullptr, n};
+  p.velocity = {n ? atom->v[0] : nullptr, n};
+  p.radius = {atom->radius, n};
+  p.mass = {atom->rmass, n};
+  return p;
+}
+
+// F_nd = LIGGGHTS' f (fix gravity and every other force fix) plus, coupled,
+// the explicit coupling force; K_i and u_f|_i from the coupling's arrays.
+cpm::ParticleForcing FixCPM::particleForcing()
+{
+  const std::size_t n = atom->nlocal;
+  cpm::ParticleForcing forcing;
+  if (!options_.coupled) {
+    forcing.nonDragForce = {n ? atom->f[0] : nullptr, n};
+    return forcing;
+  }
+  nonDragForce_.resize(3 * n);
+  double **f = atom->f, **fExplicit = explicitForce_->array_atom;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) nonDragForce_[3 * i + a] = f[i][a] + fExplicit[i][a];
+  forcing.nonDragForce = {nonDragForce_.data(), n};
+  forcing.dragCoefficient = {dragCoefficient_->vector_atom, n};
+  forcing.fluidVelocity = {n ? fluidVelocity_->array_atom[0] : nullptr, n};
+  return forcing;
+}
 
 void FixCPM::initial_integrate(int)
 {
-  error->all(FLERR, "fix cpm: CPM particle dynamics is not implemented yet");
+  const cpm::ParticleArrays p = particleArrays();
+  stepper_->beginStep(p, particleForcing());   // Table 2 steps 1-2
+  // An atom drifted past a wall would be lost at the next exchange.
+  stepWallCollisions_ = stepper_->applyWalls(p);
 }
 
 void FixCPM::final_integrate()
 {
-  error->all(FLERR, "fix cpm: CPM particle dynamics is not implemented yet");
+  const cpm::ParticleArrays p = particleArrays();
+  stepper_->accumulate(p);          // section 4/5 (a): sums of the local atoms
+  sumCellStatisticsOverRanks();     // cells cut by a processor boundary
+  stepper_->finalise();             // sections 5 (b), 6, 7 cell fields
+  const cpm::StepReport report = stepper_->endStep(p, particleForcing());
+  updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
+  writeCellFieldsIfDue();
+}
+
+// First exchange scheme (docs/fix_cpm.md): every rank holds the whole grid's
+// sums and they are summed with one MPI_Allreduce per step.
+void FixCPM::sumCellStatisticsOverRanks()
+{
+  if (comm->nprocs == 1) return;
+  MPI_Allreduce(MPI_IN_PLACE, stepper_->cellSums(), static_cast<int>(stepper_->cellSumCount()), MPI_DOUBLE,
+                MPI_SUM, world);
+}
+
+void FixCPM::updateGlobalOutput(long limited, long walls)
+{
+  // The cell fields are global (summed over ranks): every rank gets the same.
+  const cpm::CellFields &cells = stepper_->cells();
+  double maxEps = 0.0, massTheta = 0.0, mass = 0.0;
+  for (std::size_t c = 0; c < cells.numCells(); ++c) {
+    const double eps = cells.epsS[c];
+    if (!std::isfinite(eps) || !std::isfinite(cells.solidsVelocity[3 * c]) ||
+        !std::isfinite(cells.solidsVelocity[3 * c + 1]) || !std::isfinite(cells.solidsVelocity[3 * c + 2])) {
+      char msg[256];
+      snprintf(msg, sizeof msg,
+               "fix cpm: non-finite solids fraction or velocity in cell %zu at step " BIGINT_FORMAT
+               " (a particle position or velocity is NaN/Inf: check the forces and the time step)",
+               c, update->ntimestep);
+      error->all(FLERR, msg);
+    }
+    maxEps = std::max(maxEps, eps);
+    massTheta += cells.mass[c] * cells.theta[c];
+    mass += cells.mass[c];
+  }
+  maxEpsS_ = maxEps;
+  meanTheta_ = mass > 0.0 ? massTheta / mass : 0.0;
+  double local[2] = {double(limited), double(walls)}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  limitedCorrections_ = global[0];
+  wallCollisions_ = global[1];
+}
+
+// f_ID[1] max cell eps_s, [2] mass-weighted mean cell Theta [m^2/s^2],
+// [3] limited pressure corrections and [4] wall collisions in the last step.
+double FixCPM::compute_vector(int n)
+{
+  switch (n) {
+    case MAX_EPS_S: return maxEpsS_;
+    case MEAN_THETA: return meanTheta_;
+    case LIMITED_CORRECTIONS: return limitedCorrections_;
+    case WALL_COLLISIONS: return wallCollisions_;
+    default: return 0.0;
+  }
+}
+
+void FixCPM::writeCellFieldsIfDue()
+{
+  if (options_.vtkEvery <= 0 || update->ntimestep % options_.vtkEvery != 0) return;
+  if (comm->me != 0) return;   // the fields are global after the sum over ranks
+  char name[32];
+  snprintf(name, sizeof name, "_" BIGINT_FORMAT ".vtk", update->ntimestep);
+  const std::string path = options_.vtkPrefix + name;
+  try {
+    cfdcpm::writeCellFieldsVtk(path, stepper_->grid(), stepper_->cells(), update->ntimestep);
+  } catch (const std::runtime_error &e) {
+    error->one(FLERR, (std::string("fix cpm: ") + e.what()).c_str());
+  }
+}
+
+double FixCPM::memory_usage()
+{
+  return double(nonDragForce_.capacity()) * sizeof(double) +
+         (stepper_ ? double(stepper_->cellSumCount()) * sizeof(double) * 4 : 0.0);
 }
 
 // The grid is where the CPM walls are: a box reaching past it would let
@@ -109,6 +280,14 @@ void FixCPM::checkGridCoversBox()
       snprintf(msg, sizeof msg, "fix cpm: the box is periodic in %c; CPM walls need a non-periodic box (boundary f or m)",
                axis[d]);
       error->all(FLERR, msg);
+    }
+    if ((gridLo_[d] < domain->boxlo[d] - tol || gridHi_[d] > domain->boxhi[d] + tol) && comm->me == 0) {
+      char msg[256];
+      snprintf(msg, sizeof msg,
+               "fix cpm: the grid reaches past the box in %c; the CPM walls are at the grid bounds, "
+               "so atoms reaching the box faces first are lost",
+               axis[d]);
+      error->warning(FLERR, msg);
     }
   }
 }
@@ -159,18 +338,50 @@ void FixCPM::checkParticlesFitCells()
   }
 }
 
+// Atoms outside the grid have no cell: refuse to start rather than clamp
+// them silently.
+void FixCPM::checkParticlesInsideGrid()
+{
+  double **x = atom->x;
+  double firstBad[4] = {0, 0, 0, 0};
+  int outside = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    bool inside = true;
+    for (int d = 0; d < 3; ++d) inside = inside && x[i][d] >= gridLo_[d] && x[i][d] <= gridHi_[d];
+    if (!inside && outside++ == 0) {
+      firstBad[0] = double(atom->tag[i]);
+      for (int d = 0; d < 3; ++d) firstBad[d + 1] = x[i][d];
+    }
+  }
+  int outsideAll = 0;
+  MPI_Allreduce(&outside, &outsideAll, 1, MPI_INT, MPI_SUM, world);
+  if (outsideAll == 0) return;
+  if (outside > 0) {
+    char msg[256];
+    snprintf(msg, sizeof msg,
+             "fix cpm: %d atom(s) outside the CPM grid; e.g. atom %.0f at (%g, %g, %g), grid [%g, %g] x [%g, %g] x [%g, %g]",
+             outsideAll, firstBad[0], firstBad[1], firstBad[2], firstBad[3], gridLo_[0], gridHi_[0], gridLo_[1],
+             gridHi_[1], gridLo_[2], gridHi_[2]);
+    error->one(FLERR, msg);
+  }
+  MPI_Barrier(world);
+  error->all(FLERR, "fix cpm: atoms outside the CPM grid (see the message of the rank that holds them)");
+}
+
 void FixCPM::checkCouplingProperties()
 {
-  struct Needed { const char *name; const char *type; };
-  const Needed needed[] = {{cfdcpm::kCoupledDragCoefficient, "scalar"},
-                           {cfdcpm::kCoupledFluidVelocity, "vector"},
-                           {cfdcpm::kCoupledExplicitForce, "vector"}};
+  struct Needed { const char *name; const char *type; FixPropertyAtom **target; };
+  const Needed needed[] = {{cfdcpm::kCoupledDragCoefficient, "scalar", &dragCoefficient_},
+                           {cfdcpm::kCoupledFluidVelocity, "vector", &fluidVelocity_},
+                           {cfdcpm::kCoupledExplicitForce, "vector", &explicitForce_}};
   for (const Needed &n : needed) {
-    if (!modify->find_fix_property(n.name, "property/atom", n.type, 0, 0, style, false)) {
+    Fix *found = modify->find_fix_property(n.name, "property/atom", n.type, 0, 0, style, false);
+    if (!found) {
       std::string msg = std::string("fix cpm: 'gas coupled' needs the per-atom ") + n.type + " '" + n.name +
                         "' (fix property/atom), which the CFD coupling defines; it is missing "
                         "(use 'gas none' for a run without gas)";
       error->all(FLERR, msg.c_str());
     }
+    *n.target = static_cast<FixPropertyAtom *>(found);
   }
 }

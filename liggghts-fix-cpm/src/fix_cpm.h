@@ -4,7 +4,9 @@
    Replaces pair_style gran + fix nve/sphere: the fix integrates the
    particles itself, with collisions from the divergence of a per-cell
    continuum particle stress (cpm-model-spec.md sections 4-9). A thin
-   adaptor: all physics lives in cpm-core. Documentation: doc/fix_cpm.txt.
+   adaptor: all physics lives in cpm-core (cpm::Stepper); this class hands
+   it LIGGGHTS' atom arrays in place, sums the cell statistics over MPI
+   ranks, and does the output. Documentation: doc/fix_cpm.txt.
 ------------------------------------------------------------------------- */
 #ifdef FIX_CLASS
 
@@ -15,8 +17,13 @@ FixStyle(cpm,FixCPM)
 #ifndef LMP_FIX_CPM_H
 #define LMP_FIX_CPM_H
 
+#include <memory>
+#include <vector>
+
 #include "fix.h"
 #include "fix_cpm_options.h"
+
+namespace cpm { class Stepper; struct ParticleArrays; struct ParticleForcing; }
 
 namespace LAMMPS_NS {
 
@@ -29,12 +36,25 @@ class FixCPM : public Fix {
   void setup(int);
   void initial_integrate(int);
   void final_integrate();
+  void reset_dt();
+  double compute_vector(int);
+  double memory_usage();
 
   const cfdcpm::FixCpmOptions &options() const { return options_; }
 
  private:
   cfdcpm::FixCpmOptions options_;
   double gridLo_[3], gridHi_[3];   // grid bounds actually used
+  std::unique_ptr<cpm::Stepper> stepper_;
+
+  // coupled mode: the per-atom arrays the CFD coupling writes
+  class FixPropertyAtom *dragCoefficient_, *fluidVelocity_, *explicitForce_;
+  std::vector<double> nonDragForce_;   // f + explicit coupling force, coupled mode only
+
+  // global output vector (thermo), see compute_vector()
+  double maxEpsS_, meanTheta_;
+  double limitedCorrections_, wallCollisions_;
+  long stepWallCollisions_;            // wall collisions found in initial_integrate
 
   void resolveGridBounds();
   void useCellSizeForAtomSorting();
@@ -42,6 +62,14 @@ class FixCPM : public Fix {
   void checkNoOtherIntegrator();
   void checkParticlesFitCells();
   void checkCouplingProperties();
+  void checkParticlesInsideGrid();
+  void buildStepper();
+
+  cpm::ParticleArrays particleArrays() const;
+  cpm::ParticleForcing particleForcing();
+  void sumCellStatisticsOverRanks();
+  void updateGlobalOutput(long limited, long walls);
+  void writeCellFieldsIfDue();
 };
 
 }

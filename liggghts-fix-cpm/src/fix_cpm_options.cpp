@@ -125,6 +125,10 @@ const std::map<std::string, Handler>& handlers() {
        [](ArgReader& r, FixCpmOptions& o) {
          o.correctedPositionUpdate = r.choice("position update", {"corrected", "verlet"}) == "corrected";
        }},
+      {"correction",
+       [](ArgReader& r, FixCpmOptions& o) {
+         o.correction = r.choice("correction", {"both", "pressure", "viscous", "none"});
+       }},
       {"wall",
        [](ArgReader& r, FixCpmOptions& o) {
          static const std::vector<std::string> faces = {"all", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};

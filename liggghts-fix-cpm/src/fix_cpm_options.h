@@ -46,6 +46,7 @@ struct FixCpmOptions {
   double restitution = 0.97;            // e (particle-particle)
   std::string limiter = "absolute";     // absolute | relative
   bool correctedPositionUpdate = true;  // position_update corrected | verlet
+  std::string correction = "both";      // parts of section 7 applied: both | pressure | viscous | none
 
   std::array<WallOptions, NUM_WALL_FACES> walls{};
 

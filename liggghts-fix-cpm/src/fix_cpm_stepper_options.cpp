@@ -1,0 +1,43 @@
+/* ----------------------------------------------------------------------
+   CFD-CPM: from `fix cpm` options to a cpm-core stepper.
+------------------------------------------------------------------------- */
+#include "fix_cpm_stepper_options.h"
+
+namespace cfdcpm {
+
+cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const ParticleProperties& particles) {
+  cpm::StepperOptions s;
+  s.dt = dt;
+  s.stressModel = o.stressModel;                 // section 6
+  s.stress.epsMax = o.epsMax;
+  s.stress.delta = o.delta;
+  s.stress.hc.pStar = o.hcPressure;
+  s.stress.hc.beta = o.hcExponent;
+  s.stress.ss.fr = o.ssFr;
+  s.stress.ss.r = o.ssR;
+  s.stress.ss.s = o.ssS;
+  s.stress.ss.epsMin = o.ssEpsMin;
+  s.stress.ss.phiDeg = o.ssPhiDeg;
+  s.stress.ss.particleDiameter = particles.meanDiameter;
+  s.stress.lun.restitution = o.restitution;
+  s.stress.lun.particleDensity = particles.meanDensity;
+  s.collision.restitution = o.restitution;       // section 7
+  s.collision.limiter = cpm::limiterFromName(o.limiter);
+  s.collision.pressurePart = o.correction == "both" || o.correction == "pressure";
+  s.collision.viscousPart = o.correction == "both" || o.correction == "viscous";
+  s.positionUpdate = o.correctedPositionUpdate ? cpm::PositionUpdate::Corrected : cpm::PositionUpdate::Verlet;
+  for (int f = 0; f < NUM_WALL_FACES; ++f) {     // section 9
+    s.walls[f].restitution = o.walls[f].restitution;
+    s.walls[f].friction = o.walls[f].friction;
+    s.walls[f].tangentialRestitution = o.walls[f].tangentialRestitution;
+  }
+  return s;
+}
+
+std::unique_ptr<cpm::Stepper> makeStepper(const FixCpmOptions& o, const GridBox& box, double dt,
+                                          const ParticleProperties& particles, std::size_t particleCapacity) {
+  const cpm::Grid grid(box.lo, box.hi, o.cells);
+  return std::make_unique<cpm::Stepper>(grid, toStepperOptions(o, dt, particles), particleCapacity);
+}
+
+}  // namespace cfdcpm
