@@ -22,7 +22,7 @@ set(LIGGGHTS_EXE $<TARGET_FILE:liggghts_bin>)
 function(cpm_box_test name labels np)
   add_test(NAME ${name}
     COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/${name} --template ${CPM_BOX_TEMPLATE}
-            --set BOUNDARY=f\ f\ f --set FILL_HEIGHT=0.008 --set DIAMETER=0.001 --set RUN_STEPS=0
+            --set BOUNDARY=f\ f\ f --set GROUP=all --set FILL_HEIGHT=0.008 --set DIAMETER=0.001 --set RUN_STEPS=0
             ${ARGN} -- ${LIGGGHTS_EXE} -echo screen -in in.test)
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 120 PROCESSORS ${np})
 endfunction()
@@ -38,10 +38,55 @@ foreach(np 1 2)
     --expect "Loop time of" --reject "ERROR")
 endforeach()
 
-# Until the particle dynamics land (issue 4), a run that needs them must stop.
-cpm_box_test(liggghts_fix_cpm_steps_not_implemented "integration;errors" 1
-  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8 --set RUN_STEPS=10 --fail
-  --expect "ERROR: fix cpm: CPM particle dynamics is not implemented yet")
+foreach(np 1 2)
+  cpm_box_test(liggghts_fix_cpm_run10_np${np} integration ${np}
+    --set FIX_CPM_ARGS=cells\ 4\ 4\ 8 --set RUN_STEPS=10 --set EXTRA_AFTER=fix\ g\ all\ gravity\ 9.81\ vector\ 0\ 0\ -1
+    --expect "Loop time of" --reject "ERROR")
+endforeach()
+
+# ---- fix cpm physics without gas (issue 4) ---------------------------------
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(CHECK_CPM "${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_cpm_run.py")
+set(INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+
+# MPI: cell sums of np=1 and np=2 agree to round-off after 10 steps ...
+add_test(NAME liggghts_fix_cpm_mpi_cell_sums
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi-agreement.sh ${LIGGGHTS_EXE} ${INPUTS}/in.mpi_bed
+          ${TEST_WORK}/mpi_cell_sums 10 10 -- vtk np1/cells_10.vtk np2/cells_10.vtk --rtol 1e-10)
+# ... and the global statistics within sampling noise after 1000 steps.
+add_test(NAME liggghts_fix_cpm_mpi_statistics
+  COMMAND bash -c "bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi-agreement.sh ${LIGGGHTS_EXE} ${INPUTS}/in.mpi_bed \
+                   ${TEST_WORK}/mpi_statistics 1000 0 -- thermo np1/log.liggghts np2/log.liggghts --column zcm --from 500 --rtol 2e-3 \
+                   && cd ${TEST_WORK}/mpi_statistics && python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py \
+                   thermo np1/log.liggghts np2/log.liggghts --column cpm[2] --from 500 --rtol 0.25")
+set_tests_properties(liggghts_fix_cpm_mpi_cell_sums liggghts_fix_cpm_mpi_statistics PROPERTIES
+  LABELS integration PROCESSORS 2 TIMEOUT 300)
+
+# Free fall of a dilute cloud: no spurious force where SS has none.
+function(cpm_run_test name)
+  cmake_parse_arguments(T "" "INPUT" "VARS;CHECK" ${ARGN})
+  set(_vars)
+  foreach(kv IN LISTS T_VARS)
+    string(REPLACE "=" ";" _kv "${kv}")
+    list(APPEND _vars -var ${_kv})
+  endforeach()
+  string(JOIN " " _vars ${_vars})
+  add_test(NAME ${name}
+    COMMAND bash -c "rm -rf '${TEST_WORK}/${name}' && mkdir -p '${TEST_WORK}/${name}' && cd '${TEST_WORK}/${name}' \
+                     && '${LIGGGHTS_EXE}' -in '${T_INPUT}' -echo none ${_vars} > screen.txt 2>&1 \
+                     || { tail -n 30 screen.txt; exit 1; }; ${T_CHECK}")
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 600)
+endfunction()
+cpm_run_test(liggghts_fix_cpm_freefall_ss INPUT ${INPUTS}/in.freefall VARS stress=ss
+  CHECK "${CHECK_CPM} freefall log.liggghts --dt 0.0002 --g -9.81 --rtol 1e-9")
+# HC has a pressure at every eps_s and its correction is not momentum
+# conserving: the drift from g is reported, not bounded.
+cpm_run_test(liggghts_fix_cpm_freefall_hc_report INPUT ${INPUTS}/in.freefall VARS stress=hc
+  CHECK "${CHECK_CPM} freefall log.liggghts --dt 0.0002 --g -9.81 --report-only")
+
+# Pour and settle 6192 particles, then stay at rest (issue 4, 5a and 5b).
+cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss settle=15000 rest=2000
+  CHECK "${CHECK_CPM} pour log.liggghts cells_15000.vtk --eps-max 0.64 && ${CHECK_CPM} rest log.liggghts --from 15000 --below 1e-3")
 
 # ---- bad input: each error names the problem ------------------------------
 function(cpm_error_test name expected)
@@ -65,6 +110,9 @@ cpm_error_test(particle_larger_than_cell "fix cpm: particle diameter 0.004 is la
   --set DIAMETER=0.004 --set FILL_HEIGHT=0.002 --set FIX_CPM_ARGS=cells\ 4\ 4\ 8)
 cpm_error_test(with_nve_sphere "fix cpm integrates the particles itself: fix nve (nve/sphere) acts on the same atoms"
   --set FIX_CPM_ARGS=cells\ 4\ 4\ 8 --set EXTRA_AFTER=fix\ nve\ all\ nve/sphere)
+cpm_error_test(group_not_all "fix cpm: must act on group 'all'"
+  --set EXTRA_BEFORE=group\ low\ id\ <=\ 10 --set GROUP=low --set FIX_CPM_ARGS=cells\ 4\ 4\ 8
+  --set RUN_STEPS=0)
 cpm_error_test(coupled_without_arrays "fix cpm: 'gas coupled' needs the per-atom scalar 'Ksl'"
   --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ gas\ coupled)
 

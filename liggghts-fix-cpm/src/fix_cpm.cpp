@@ -134,9 +134,15 @@ void FixCPM::buildStepper()
   }
 }
 
+// The cell fields of the initial positions, so that thermo output and the
+// cell files are meaningful from step 0 on; nothing moves here.
 void FixCPM::setup(int)
 {
   checkParticlesInsideGrid();
+  stepper_->accumulate(particleArrays());
+  sumCellStatisticsOverRanks();
+  stepper_->finalise();
+  updateGlobalOutput(0, 0);
 }
 
 cpm::ParticleArrays FixCPM::particleArrays() const

@@ -1,0 +1,179 @@
+#!/usr/bin/env python3
+"""Physics checks on one fix cpm run (thermo log and cell files).
+
+  check_cpm_run.py freefall LOG --dt DT --g G [--column vzcm] [--rtol 1e-9] [--report-only]
+      the centre-of-mass acceleration, from successive thermo rows of the
+      COM velocity column, equals G (signed) to rtol at every row.
+  check_cpm_run.py pour LOG CELLS.vtk --eps-max E [--margin 0.02] [--interior-lo 0.55]
+                   [--interior-margin 0.01] [--natoms N] [--zmax-column c_zmax --box-top H]
+      at no thermo row max cell eps_s (column f_cpm[1]) exceeds E + margin;
+      the atom count never changes; the interior mean eps_s of the settled
+      bed in CELLS.vtk lies in [interior-lo, E + interior-margin].
+  check_cpm_run.py rest LOG --column c_meanspeed --from STEP --below 1e-3
+      the column stays below the bound for every row with step >= STEP.
+Only the standard library is used.
+"""
+import argparse
+import sys
+
+
+def thermo_rows(path):
+    """List of dicts, one per thermo row (all runs in the log)."""
+    rows, header = [], None
+    with open(path) as f:
+        for line in f:
+            words = line.split()
+            if words and words[0] == "Step":
+                header = words
+                continue
+            if header is None:
+                continue
+            if words and words[0] == "Loop":
+                header = None
+                continue
+            if len(words) != len(header):
+                continue
+            try:
+                rows.append(dict(zip(header, (float(w) for w in words))))
+            except ValueError:
+                continue
+    if not rows:
+        sys.exit(f"check_cpm_run.py: no thermo rows in {path}")
+    return rows
+
+
+def column(rows, name):
+    if name not in rows[0]:
+        sys.exit(f"check_cpm_run.py: no thermo column '{name}' (have: {' '.join(rows[0])})")
+    return [r[name] for r in rows]
+
+
+def fail(msg):
+    sys.exit("check_cpm_run.py: FAILED: " + msg)
+
+
+def freefall(args):
+    rows = thermo_rows(args.log)
+    steps, v = column(rows, "Step"), column(rows, args.column)
+    worst = 0.0
+    for i in range(1, len(rows)):
+        if steps[i] == steps[i - 1]:
+            continue
+        a = (v[i] - v[i - 1]) / ((steps[i] - steps[i - 1]) * args.dt)
+        worst = max(worst, abs(a - args.g) / abs(args.g))
+    print(f"centre-of-mass acceleration: largest relative deviation from g = {worst:.3e} "
+          f"over {len(rows) - 1} intervals")
+    if not args.report_only and worst > args.rtol:
+        fail(f"{worst:.3e} > {args.rtol:g}")
+    print("check_cpm_run.py: OK")
+
+
+def read_vtk(path):
+    dims, fields, name, values = None, {}, None, None
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if not w:
+                continue
+            if w[0] == "DIMENSIONS":
+                dims = [int(x) - 1 for x in w[1:4]]
+            elif w[0] in ("SCALARS", "VECTORS"):
+                name, values = w[1], []
+                fields[name] = values
+            elif w[0] == "LOOKUP_TABLE":
+                continue
+            elif values is not None:
+                values.extend(float(x) for x in w)
+    return dims, fields
+
+
+def interior_mean_eps(path, dense=0.3):
+    """Mean eps_s over the bed's interior: cells at least one cell away from
+    the side walls and the floor, and two cells below the top of the bed
+    (the highest layer holding a cell with eps_s > dense). In a direction
+    with fewer than 3 cells every cell counts."""
+    (nx, ny, nz), fields = read_vtk(path)
+    eps = fields["eps_s"]
+    at = lambda i, j, k: eps[i + nx * (j + ny * k)]
+    top = max((k for k in range(nz) for j in range(ny) for i in range(nx) if at(i, j, k) > dense), default=-1)
+    if top < 0:
+        fail(f"no bed in {path}: no cell with eps_s > {dense}")
+    xs = range(1, nx - 1) if nx >= 3 else range(nx)
+    ys = range(1, ny - 1) if ny >= 3 else range(ny)
+    zs = range(1, top - 1)
+    cells = [at(i, j, k) for k in zs for j in ys for i in xs]
+    if not cells:
+        fail(f"bed in {path} too shallow for an interior (top layer {top})")
+    return sum(cells) / len(cells), len(cells), top
+
+
+def pour(args):
+    rows = thermo_rows(args.log)
+    max_eps, atoms = column(rows, "f_cpm[1]"), column(rows, "Atoms")
+    worst = max(max_eps)
+    worst_step = rows[max_eps.index(worst)]["Step"]
+    print(f"max cell eps_s over {len(rows)} output steps: {worst:.4f} (step {worst_step:.0f}); "
+          f"limit {args.eps_max + args.margin:.4f}")
+    ok = True
+    if worst > args.eps_max + args.margin:
+        print(f"check_cpm_run.py: FAILED: max cell eps_s {worst:.4f} > {args.eps_max + args.margin:.4f}")
+        ok = False
+    n0 = args.natoms if args.natoms else atoms[0]
+    if any(a != n0 for a in atoms):
+        print(f"check_cpm_run.py: FAILED: atom count changed from {n0:.0f} (min {min(atoms):.0f})")
+        ok = False
+    else:
+        print(f"atom count constant: {n0:.0f}")
+    mean, n, top = interior_mean_eps(args.cells)
+    hi = args.eps_max + args.interior_margin
+    print(f"settled bed: interior mean eps_s = {mean:.4f} over {n} cells (bed top layer {top}); "
+          f"required [{args.interior_lo}, {hi:.4f}]")
+    if not args.interior_lo <= mean <= hi:
+        print("check_cpm_run.py: FAILED: interior mean eps_s out of range")
+        ok = False
+    if not ok:
+        sys.exit(1)
+    print("check_cpm_run.py: OK")
+
+
+def rest(args):
+    rows = [r for r in thermo_rows(args.log) if r["Step"] >= args.first_step]
+    if not rows:
+        fail(f"no thermo rows with step >= {args.first_step}")
+    values = column(rows, args.column)
+    print(f"{args.column} for steps >= {args.first_step:.0f}: max {max(values):.3e}, last {values[-1]:.3e}; "
+          f"bound {args.below:g}")
+    if max(values) >= args.below:
+        fail(f"{args.column} reaches {max(values):.3e} >= {args.below:g}")
+    print("check_cpm_run.py: OK")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="mode", required=True)
+    f = sub.add_parser("freefall")
+    f.add_argument("log")
+    f.add_argument("--dt", type=float, required=True)
+    f.add_argument("--g", type=float, required=True)
+    f.add_argument("--column", default="vzcm")
+    f.add_argument("--rtol", type=float, default=1e-9)
+    f.add_argument("--report-only", action="store_true")
+    q = sub.add_parser("pour")
+    q.add_argument("log")
+    q.add_argument("cells")
+    q.add_argument("--eps-max", type=float, default=0.64)
+    q.add_argument("--margin", type=float, default=0.02)
+    q.add_argument("--interior-lo", type=float, default=0.55)
+    q.add_argument("--interior-margin", type=float, default=0.01)
+    q.add_argument("--natoms", type=float, default=0)
+    r = sub.add_parser("rest")
+    r.add_argument("log")
+    r.add_argument("--column", default="c_meanspeed")
+    r.add_argument("--from", dest="first_step", type=float, default=0)
+    r.add_argument("--below", type=float, default=1e-3)
+    args = p.parse_args()
+    {"freefall": freefall, "pour": pour, "rest": rest}[args.mode](args)
+
+
+if __name__ == "__main__":
+    main()
