@@ -10,14 +10,28 @@
 namespace cpm {
 
 const std::vector<std::string>& limiterNames() {
-  static const std::vector<std::string> names = {"absolute", "relative"};
+  static const std::vector<std::string> names = {"absolute", "relative", "projected", "approach"};
   return names;
+}
+
+const std::vector<std::string>& minModNames() {
+  static const std::vector<std::string> names = {"tvd", "openfoam"};
+  return names;
+}
+
+MinModVariant minModFromName(const std::string& name) {
+  const std::string key = detail::lowercase(name);
+  if (key == "tvd") return MinModVariant::Tvd;
+  if (key == "openfoam") return MinModVariant::OpenFoam;
+  throw detail::unknownName("minmod", name, minModNames());
 }
 
 LimiterVariant limiterFromName(const std::string& name) {
   const std::string key = detail::lowercase(name);
   if (key == "absolute") return LimiterVariant::Absolute;
   if (key == "relative") return LimiterVariant::Relative;
+  if (key == "projected") return LimiterVariant::Projected;
+  if (key == "approach") return LimiterVariant::Approach;
   throw detail::unknownName("limiter", name, limiterNames());
 }
 
@@ -58,19 +72,47 @@ Vec3 minMod(const Vec3& a, const Vec3& b) {
   return m;
 }
 
+Vec3 minModOpenFoam(const Vec3& a, const Vec3& b) {
+  Vec3 m;
+  for (int k = 0; k < 3; ++k) m[k] = std::abs(a[k]) < std::abs(b[k]) ? a[k] : b[k];   // OpenFOAM Scalar.H minMod
+  return m;
+}
+
 LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity, const Vec3& relativeVelocity,
-                                          const Vec3& gradEpsS, double restitution, LimiterVariant limiter) {
+                                          const Vec3& gradEpsS, double restitution, LimiterVariant limiter,
+                                          MinModVariant minModVariant) {
   LimitedCorrection out;
   if (!(relativeVelocity.dot(gradEpsS) > 0.0)) {   // section 7a: only when moving towards denser packing
     out.wrongDirection = true;
     return out;
   }
   const double relativeSpeed = relativeVelocity.norm();
+  if (limiter == LimiterVariant::Approach) {
+    const double push = duI.norm();
+    if (!(push > 0.0)) return out;
+    const Vec3 n = duI / push;
+    const double approach = std::max(-velocity.dot(n), 0.0);
+    const double s = std::min(push, (1.0 + restitution) * approach);
+    out.velocityChange = s * n;
+    out.limited = s < push;
+    return out;
+  }
+  if (limiter == LimiterVariant::Projected) {
+    // [choice] limit = -(1+e) (u_i . n)^+ n, n = du_rel/|du_rel|; du_I is
+    // projected on -n and clipped to [0, (1+e)(u_i . n)^+]. The new velocity
+    // is u_i - s n with 0 <= s <= (1+e) u_i . n, so |u_i| never grows.
+    const Vec3 n = relativeVelocity / relativeSpeed;
+    const double approach = std::max(velocity.dot(n), 0.0);
+    const double push = std::clamp(-duI.dot(n), 0.0, (1.0 + restitution) * approach);
+    out.velocityChange = -push * n;
+    out.limited = out.velocityChange != duI;
+    return out;
+  }
   // eq. 27: limit = -(1+e)|u_i| du_rel/|du_rel| (absolute) or -(1+e) du_rel (relative)
   const Vec3 limit = limiter == LimiterVariant::Absolute
                          ? Vec3(-(1.0 + restitution) * velocity.norm() / relativeSpeed * relativeVelocity)
                          : Vec3(-(1.0 + restitution) * relativeVelocity);
-  out.velocityChange = minMod(duI, limit);
+  out.velocityChange = minModVariant == MinModVariant::OpenFoam ? minModOpenFoam(duI, limit) : minMod(duI, limit);
   out.limited = out.velocityChange != duI;
   return out;
 }
@@ -184,7 +226,8 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
     const Vec3 duI = -dt * gradP / (density * epsAtParticle);   // eq. 26
     const Vec3 relative = velocity - Vec3(atParticle[1], atParticle[2], atParticle[3]);   // du_rel, section 7a
     const LimitedCorrection limited =
-        limitPressureCorrection(duI, velocity, relative, gradEps, options.restitution, options.limiter);
+        limitPressureCorrection(duI, velocity, relative, gradEps, options.restitution, options.limiter,
+                                options.minMod);
     out.pressureChange = limited.velocityChange;
     out.limited = limited.limited;
     out.wrongDirection = limited.wrongDirection;

@@ -18,10 +18,23 @@ namespace cpm {
 
 // Section 7a limiter [choice]: absolute (paper eq. 27, default) uses
 // -(1+e)|u_i| du_rel/|du_rel|, relative uses -(1+e) du_rel.
-enum class LimiterVariant { Absolute, Relative };
-// "absolute" | "relative"; throws std::invalid_argument listing both.
+// Projected [choice, docs/cpm-core.md]: -(1+e) max(u_i . n, 0) n with
+// n = du_rel/|du_rel|, the particle's own speed along n instead of |u_i|;
+// applied as one vector scaled into the limit (never raises |u_i|).
+// Approach [choice]: du_I' = s du_I/|du_I| with 0 <= s <= min(|du_I|,
+// (1+e) a), a = max(-u_i . du_I/|du_I|, 0) the particle's speed against the
+// push: a hard-sphere reflection of that component off material at rest.
+enum class LimiterVariant { Absolute, Relative, Projected, Approach };
+// "absolute" | "relative" | "projected"; throws std::invalid_argument listing them.
 LimiterVariant limiterFromName(const std::string& name);
 const std::vector<std::string>& limiterNames();
+
+// MinMod of eq. 27 [choice]: Tvd (0 where the signs differ, else the smaller
+// magnitude, componentwise; default) or OpenFoam (OpenFOAM's minMod, the
+// smaller magnitude with its own sign, componentwise, never 0).
+enum class MinModVariant { Tvd, OpenFoam };
+MinModVariant minModFromName(const std::string& name);   // "tvd" | "openfoam"
+const std::vector<std::string>& minModNames();
 
 // Stress on wall faces in the Gauss sum of section 7b [choice]:
 // AdjacentCell (zero gradient, default: a uniform stress gives no force in
@@ -31,6 +44,7 @@ enum class WallFaceStress { AdjacentCell, Zero };
 struct CollisionOptions {
   double restitution = 0.97;                 // e, particle-particle (Table 3)
   LimiterVariant limiter = LimiterVariant::Absolute;
+  MinModVariant minMod = MinModVariant::Tvd;
   WallFaceStress wallStress = WallFaceStress::AdjacentCell;
   bool pressurePart = true;                  // apply du_I' (section 7a)
   bool viscousPart = true;                   // apply du_II (section 7b)
@@ -56,6 +70,9 @@ void faceGradient(const Grid& grid, const double* cellField, FaceVectorField& ou
 
 // Componentwise MinMod: 0 where the signs differ, else the smaller magnitude.
 Vec3 minMod(const Vec3& a, const Vec3& b);
+// OpenFOAM's minMod (VectorSpaceI.H / Scalar.H, v1912): componentwise
+// |a_k| < |b_k| ? a_k : b_k, whatever the signs.
+Vec3 minModOpenFoam(const Vec3& a, const Vec3& b);
 
 // Section 7a for one particle, given du_I, the particle velocity u' and its
 // velocity relative to the local mean du_rel, and grad eps_s at the particle.
@@ -65,7 +82,8 @@ struct LimitedCorrection {
   bool wrongDirection = false;          // du_rel . grad eps_s <= 0: not applied
 };
 LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity, const Vec3& relativeVelocity,
-                                          const Vec3& gradEpsS, double restitution, LimiterVariant limiter);
+                                          const Vec3& gradEpsS, double restitution, LimiterVariant limiter,
+                                          MinModVariant minModVariant = MinModVariant::Tvd);
 
 // Section 7b [choice]: caps viscousCoefficient (and scales viscousStress)
 // at maxDiffusionNumber * bulkDensity / (dt sum_a 1/h_a^2). Returns the
