@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 
 #include "test_helpers.hpp"
@@ -201,7 +202,7 @@ TEST(ViscousForce, StabilityCapLimitsOnlyExcessiveCoefficients) {
   cells.viscousCoefficient[1] = 1.0;
   for (int k = 0; k < 9; ++k) cells.viscousStress[k] = cells.viscousStress[9 + k] = k;
   for (int k = 0; k < 9; ++k) cells.viscousStress[k] *= 1e20;
-  EXPECT_EQ(capViscousStress(g, 2e-4, 0.25, cells), 1u);
+  EXPECT_EQ(capViscousStress(g, 2e-4, 0.25, cells), 1u);   // explicit number, not the default
   const double cap = 0.25 * 0.6 * 2526.0 / (2e-4 * 60000.0);
   EXPECT_NEAR(cells.viscousCoefficient[0], cap, 1e-12 * cap);
   EXPECT_NEAR(cells.viscousStress[5], 5.0 * cap, 1e-9 * cap);
@@ -243,6 +244,54 @@ TEST(CollisionUpdate, PressurePartPushesAParticleOutOfADenseRegion) {
   const ParticleCollision away = collisionUpdate(g, s, fields, Vec3(-1.0, 0.0, 0.0), mass, volume, dt, opt);
   EXPECT_TRUE(away.wrongDirection);
   EXPECT_EQ(away.pressureChange, Vec3::Zero());
+}
+
+
+TEST(MinMod, OpenFoamVariantKeepsTheSmallerMagnitudeWhateverTheSign) {
+  // OpenFOAM v1912 Scalar.H: minMod(s1, s2) = mag(s1) < mag(s2) ? s1 : s2.
+  EXPECT_EQ(minModOpenFoam(Vec3(1.0, -2.0, 3.0), Vec3(-0.5, -0.5, 5.0)), Vec3(-0.5, -0.5, 3.0));
+  EXPECT_EQ(minModFromName("OpenFOAM"), MinModVariant::OpenFoam);
+  EXPECT_EQ(minModFromName("tvd"), MinModVariant::Tvd);
+  EXPECT_THROW(minModFromName("superbee"), std::invalid_argument);
+  EXPECT_EQ(limiterFromName("projected"), LimiterVariant::Projected);
+  EXPECT_EQ(limiterFromName("approach"), LimiterVariant::Approach);
+}
+
+// The paper's absolute limiter -(1+e)|u_i| du_rel/|du_rel| injects energy
+// when u_i is not parallel to du_rel (a cell falling as a whole with a small
+// sideways relative velocity); projected and approach never raise |u_i|.
+TEST(Limiter, AbsoluteInjectsEnergyProjectedAndApproachDoNot) {
+  const double e = 0.97;
+  const Vec3 u(0.0, 0.0, -1.0), rel(0.01, 0.0, -0.001), gradEps(1.0, 0.0, -1.0), duI(-5.0, 0.0, 5.0);
+  const LimitedCorrection paper = limitPressureCorrection(duI, u, rel, gradEps, e, LimiterVariant::Absolute);
+  EXPECT_GT((u + paper.velocityChange).norm(), 1.5 * u.norm());   // the wrong model: |u| grows by half
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int t = 0; t < 20000; ++t) {
+    const Vec3 v(U(rng), U(rng), U(rng)), r(U(rng), U(rng), U(rng)), g(U(rng), U(rng), U(rng)),
+        d = 3.0 * Vec3(U(rng), U(rng), U(rng));
+    for (LimiterVariant variant : {LimiterVariant::Projected, LimiterVariant::Approach}) {
+      const LimitedCorrection c = limitPressureCorrection(d, v, r, g, e, variant);
+      EXPECT_LE((v + c.velocityChange).norm(), v.norm() * (1 + 1e-12)) << int(variant);
+    }
+  }
+  // Both still reverse a head-on approach with restitution e.
+  const Vec3 down(0.0, 0.0, -1.0), up(0.0, 0.0, 10.0), dense(0.0, 0.0, -1.0);
+  for (LimiterVariant variant : {LimiterVariant::Projected, LimiterVariant::Approach}) {
+    const LimitedCorrection c = limitPressureCorrection(up, down, down, dense, e, variant);
+    EXPECT_NEAR((down + c.velocityChange)[2], e, 1e-12);
+  }
+}
+
+TEST(Limiter, OpenFoamMinModInjectsMoreThanTvd) {
+  // Opposite-sign components pass through OpenFOAM's minMod.
+  const Vec3 u(0.0, 0.0, -1.0), rel(0.0, -0.2, -0.1), gradEps(0.0, 0.0, -1.0), duI(0.0, -3.0, 4.0);
+  const LimitedCorrection tvd = limitPressureCorrection(duI, u, rel, gradEps, 0.97, LimiterVariant::Absolute);
+  const LimitedCorrection of =
+      limitPressureCorrection(duI, u, rel, gradEps, 0.97, LimiterVariant::Absolute, MinModVariant::OpenFoam);
+  EXPECT_EQ(tvd.velocityChange[1], 0.0);
+  EXPECT_NE(of.velocityChange[1], 0.0);
+  EXPECT_GT((u + of.velocityChange).norm(), (u + tvd.velocityChange).norm());
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ struct CollisionOptions {
   // cell coefficient 2 eps_s mu_s is limited so that the diffusion number
   // (2 eps_s mu_s / (rho_p eps_s)) dt sum_a 1/h_a^2 stays <= this. Only
   // over-packed cells (where SS's p_c diverges) reach it. <= 0: no cap.
-  double maxViscousDiffusionNumber = 0.25;
+  double maxViscousDiffusionNumber = 0.0025;   // was 0.25: see docs/cpm-core.md choice 12
 };
 
 // A field on the faces of one grid: component a on the a-faces (grid.hpp).
