@@ -88,8 +88,8 @@ cpm_run_test(liggghts_fix_cpm_freefall_hc_report INPUT ${INPUTS}/in.freefall VAR
   CHECK "${CHECK_CPM} freefall log.liggghts --dt 0.0002 --g -9.81 --report-only")
 
 # Pour and settle 6192 particles, then stay at rest (issue 4, 5a and 5b).
-cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss settle=15000 rest=2000
-  CHECK "${CHECK_CPM} pour log.liggghts cells_15000.vtk --eps-max 0.64 && ${CHECK_CPM} rest log.liggghts --from 15000 --below 1e-3")
+cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss settle=25000 rest=5000
+  CHECK "${CHECK_CPM} pour log.liggghts cells_25000.vtk --eps-max 0.64 && ${CHECK_CPM} rest log.liggghts --from 25000 --below 1e-3")
 
 # ---- bad input: each error names the problem ------------------------------
 function(cpm_error_test name expected)

@@ -10,6 +10,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "cpm/collision.hpp"
+
 namespace cfdcpm {
 
 namespace {
@@ -120,7 +122,9 @@ const std::map<std::string, Handler>& handlers() {
       {"ss_eps_min", [](ArgReader& r, FixCpmOptions& o) { o.ssEpsMin = r.numberIn("eps_min", 0.0, 1.0, false, true); }},
       {"ss_phi", [](ArgReader& r, FixCpmOptions& o) { o.ssPhiDeg = r.numberIn("phi [deg]", 0.0, 90.0, false, true); }},
       {"restitution", [](ArgReader& r, FixCpmOptions& o) { o.restitution = r.numberIn("e", 0.0, 1.0, false, false); }},
-      {"limiter", [](ArgReader& r, FixCpmOptions& o) { o.limiter = r.choice("limiter", {"absolute", "relative"}); }},
+      {"limiter", [](ArgReader& r, FixCpmOptions& o) { o.limiter = r.choice("limiter", cpm::limiterNames()); }},
+      {"minmod", [](ArgReader& r, FixCpmOptions& o) { o.minMod = r.choice("minmod", cpm::minModNames()); }},
+      {"viscous_cap", [](ArgReader& r, FixCpmOptions& o) { o.viscousCap = r.number("D (0: no cap)"); }},
       {"position_update",
        [](ArgReader& r, FixCpmOptions& o) {
          o.correctedPositionUpdate = r.choice("position update", {"corrected", "verlet"}) == "corrected";

@@ -44,7 +44,9 @@ struct FixCpmOptions {
 
   // Collision update (spec section 7).
   double restitution = 0.97;            // e (particle-particle)
-  std::string limiter = "absolute";     // absolute | relative
+  std::string limiter = "absolute";     // absolute | relative | projected | approach
+  std::string minMod = "tvd";           // tvd | openfoam
+  double viscousCap = 0.0025;           // max diffusion number of the explicit viscous update (<= 0: none)
   bool correctedPositionUpdate = true;  // position_update corrected | verlet
   std::string correction = "both";      // parts of section 7 applied: both | pressure | viscous | none
 

@@ -23,6 +23,8 @@ cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const Pa
   s.stress.lun.particleDensity = particles.meanDensity;
   s.collision.restitution = o.restitution;       // section 7
   s.collision.limiter = cpm::limiterFromName(o.limiter);
+  s.collision.minMod = cpm::minModFromName(o.minMod);
+  s.collision.maxViscousDiffusionNumber = o.viscousCap;
   s.collision.pressurePart = o.correction == "both" || o.correction == "pressure";
   s.collision.viscousPart = o.correction == "both" || o.correction == "viscous";
   s.positionUpdate = o.correctedPositionUpdate ? cpm::PositionUpdate::Corrected : cpm::PositionUpdate::Verlet;

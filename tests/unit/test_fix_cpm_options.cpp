@@ -109,7 +109,7 @@ TEST(FixCpmOptions, ErrorsNameTheProblem) {
       {"cells 3 15 45 eps_max nan", "expects a number for eps_max"},
       {"cells 3 15 45 restitution abc", "keyword 'restitution' expects a number"},
       {"cells 3 15 45 bounds 0 1 2 1 0 1", "yhi must be larger than ylo"},
-      {"cells 3 15 45 limiter minmod", "unknown limiter 'minmod' (valid: absolute, relative)"},
+      {"cells 3 15 45 limiter minmod", "unknown limiter 'minmod' (valid: absolute, relative, projected, approach)"},
       {"cells 3 15 45 wall top 0.9 0.3 0", "unknown wall 'top'"},
       {"cells 3 15 45 gas fluid", "unknown gas mode 'fluid' (valid: none, coupled)"},
       {"cells 3 15 45 ss_eps_min 0.7", "ss_eps_min (0.700000) must be below eps_max"},

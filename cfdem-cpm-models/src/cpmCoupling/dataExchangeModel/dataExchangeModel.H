@@ -1,0 +1,71 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: dataExchangeModel -- how the gas solver talks to LIGGGHTS.
+
+        dataExchangeModel  liggghtsInProcess;   // the only one so far
+        liggghtsInProcessProps
+        {
+            liggghtsScript  "../DEM/in.liggghts_cpm";   // relative to the case
+        }
+
+    In from LIGGGHTS: each rank's own atoms (positions, velocities, radii),
+    viewed in place -- no gathering of all particles on every rank.
+    Out to LIGGGHTS: the per-atom drag coefficient Ksl, fluid velocity uf and
+    explicit force dragforce (the fix property/atom arrays that fix cpm, or
+    LIGGGHTS' couple/cfd/force/implicit in DEM mode, read).
+\*---------------------------------------------------------------------------*/
+#ifndef cpmDataExchangeModel_H
+#define cpmDataExchangeModel_H
+
+#include "dictionary.H"
+#include "fileName.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+#include "cpm/views.hpp"
+
+namespace Foam
+{
+
+//- Per-atom arrays of the local atoms, valid until the next run
+struct localParticles
+{
+    cpm::Vec3View position, velocity;
+    cpm::ConstScalarView radius;
+    cpm::ScalarView dragCoefficient;   // Ksl [kg/s]
+    cpm::Vec3View fluidVelocity;       // uf [m/s]
+    cpm::Vec3View explicitForce;       // dragforce [N]
+    std::size_t size() const { return position.n; }
+};
+
+class dataExchangeModel
+{
+public:
+    TypeName("dataExchangeModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr, dataExchangeModel, dictionary,
+        (const dictionary& couplingDict, const fileName& casePath),
+        (couplingDict, casePath)
+    );
+
+    static autoPtr<dataExchangeModel> New(const dictionary& couplingDict, const fileName& casePath);
+
+    virtual ~dataExchangeModel() = default;
+
+    //- The particle time step of the script [s]
+    virtual double particleTimeStep() const = 0;
+
+    //- Advances the particles by nSteps of their time step
+    virtual void run(label nSteps) = 0;
+
+    //- The local atoms and the coupling arrays (re-read after each run:
+    //  atoms migrate between ranks)
+    virtual localParticles particles() = 0;
+
+    //- Global number of particles
+    virtual double totalParticles() const = 0;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: dataExchangeModel liggghtsInProcess -- LIGGGHTS as a library in
+    the solver's processes, on MPI_COMM_WORLD (OpenFOAM's world), with the
+    same ranks: each rank reads and writes only its own atoms.
+
+    The first run is "run N"; later ones are "run N pre no post no", which
+    skips LIGGGHTS' per-run set-up (as CFDEM does).
+\*---------------------------------------------------------------------------*/
+#include "dataExchangeModel.H"
+#include "addToRunTimeSelectionTable.H"
+#include "OSspecific.H"
+
+#include <mpi.h>
+#include <string>
+
+#include "lammps.h"
+#include "input.h"
+#include "atom.h"
+#include "modify.h"
+#include "update.h"
+#include "fix.h"
+
+namespace Foam
+{
+
+class liggghtsInProcess : public dataExchangeModel
+{
+    LAMMPS_NS::LAMMPS* lmp_;
+    bool firstRun_;
+
+    LAMMPS_NS::Fix* property(const char* name, const char* kind) const
+    {
+        LAMMPS_NS::Fix* f =
+            lmp_->modify->find_fix_property(name, "property/atom", kind, 0, 0, "cpmFoam", false);
+        if (!f)
+        {
+            FatalErrorInFunction
+                << "the LIGGGHTS script defines no per-atom " << kind << " '" << name
+                << "': CPM scripts need 'fix ... property/atom " << name << " ...',"
+                << " DEM scripts 'fix ... couple/cfd/force/implicit'" << exit(FatalError);
+        }
+        return f;
+    }
+
+public:
+    TypeName("liggghtsInProcess");
+
+    liggghtsInProcess(const dictionary& couplingDict, const fileName& casePath)
+    :
+        lmp_(nullptr),
+        firstRun_(true)
+    {
+        const dictionary& props = couplingDict.optionalSubDict(typeName + "Props");
+        fileName script(props.lookupOrDefault<fileName>("liggghtsScript", "../DEM/in.liggghts"));
+        script.expand();
+        if (!script.isAbsolute()) script = casePath/script;
+        if (!isFile(script))
+        {
+            FatalIOErrorInFunction(props)
+                << "LIGGGHTS input script " << script << " not found" << exit(FatalIOError);
+        }
+        const char* args[] = {"liggghts", "-log", "log.liggghts", "-echo", "none", "-screen", "none"};
+        int argc = sizeof(args)/sizeof(args[0]);
+        lmp_ = new LAMMPS_NS::LAMMPS(argc, const_cast<char**>(args), MPI_COMM_WORLD);
+        Info<< "LIGGGHTS in-process: running " << script << " (log: log.liggghts)" << endl;
+        lmp_->input->file(script.c_str());
+        // The arrays must exist before the first exchange.
+        property("Ksl", "scalar");
+        property("uf", "vector");
+        property("dragforce", "vector");
+    }
+
+    ~liggghtsInProcess() override { delete lmp_; }
+
+    double particleTimeStep() const override { return lmp_->update->dt; }
+
+    void run(label nSteps) override
+    {
+        std::string cmd = "run " + std::to_string(nSteps);
+        if (!firstRun_) cmd += " pre no post no";
+        firstRun_ = false;
+        lmp_->input->one(cmd.c_str());
+    }
+
+    localParticles particles() override
+    {
+        LAMMPS_NS::Atom* a = lmp_->atom;
+        const std::size_t n = a->nlocal;
+        auto vec = [n](double** p) { return cpm::Vec3View{n ? p[0] : nullptr, n}; };
+        localParticles p;
+        p.position = vec(a->x);
+        p.velocity = vec(a->v);
+        p.radius = {a->radius, n};
+        p.dragCoefficient = {property("Ksl", "scalar")->vector_atom, n};
+        p.fluidVelocity = vec(property("uf", "vector")->array_atom);
+        p.explicitForce = vec(property("dragforce", "vector")->array_atom);
+        return p;
+    }
+
+    double totalParticles() const override { return double(lmp_->atom->natoms); }
+};
+
+defineTypeNameAndDebug(liggghtsInProcess, 0);
+addToRunTimeSelectionTable(dataExchangeModel, liggghtsInProcess, dictionary);
+
+} // End namespace Foam

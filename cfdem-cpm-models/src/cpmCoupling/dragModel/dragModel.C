@@ -1,0 +1,69 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: dragModel (see dragModel.H) and its six cpm-core laws.
+
+    Each selectable name is a one-line class over a cpm-core law; the laws
+    themselves (and their tests) are in cpm-core/src/drag.cpp.
+\*---------------------------------------------------------------------------*/
+#include "dragModel.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(dragModel, 0);
+    defineRunTimeSelectionTable(dragModel, dictionary);
+}
+
+
+Foam::dragModel::dragModel
+(
+    const dictionary& couplingDict,
+    const word& typeName,
+    const std::string& lawName
+)
+{
+    const dictionary props(couplingDict.subOrEmptyDict(typeName + "Props"));
+    cpm::DragParameters p;
+    p.minVoidFraction = props.lookupOrDefault<scalar>("minVoidFraction", p.minVoidFraction);
+    p.gidaspowSwitch = props.lookupOrDefault<scalar>("gidaspowSwitch", p.gidaspowSwitch);
+    p.wenYuReSwitch = props.lookupOrDefault<scalar>("wenYuReSwitch", p.wenYuReSwitch);
+    law_ = cpm::makeDragLaw(lawName, p);
+}
+
+
+Foam::autoPtr<Foam::dragModel> Foam::dragModel::New(const dictionary& couplingDict)
+{
+    const word name(couplingDict.lookupOrDefault<word>("dragModel", "GidaspowDrag"));
+    Info<< "Selecting dragModel " << name << endl;
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            couplingDict, "dragModel", name, *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+    return cstrIter()(couplingDict);
+}
+
+
+// One class per selectable name, each a cpm-core law.
+#define makeCpmCoreDragModel(ClassName, lawName)                               \
+namespace Foam                                                                 \
+{                                                                              \
+    class ClassName : public dragModel                                         \
+    {                                                                          \
+    public:                                                                    \
+        TypeName(#ClassName);                                                  \
+        explicit ClassName(const dictionary& d)                                \
+        : dragModel(d, #ClassName, lawName) {}                                 \
+    };                                                                         \
+    defineTypeNameAndDebug(ClassName, 0);                                      \
+    addToRunTimeSelectionTable(dragModel, ClassName, dictionary);              \
+}
+
+makeCpmCoreDragModel(GidaspowDrag, "gidaspow")
+makeCpmCoreDragModel(WenYuDrag, "wenyu")
+makeCpmCoreDragModel(ErgunDrag, "ergun")
+makeCpmCoreDragModel(DiFeliceDrag, "difelice")
+makeCpmCoreDragModel(KochHillDrag, "kochhill")
+makeCpmCoreDragModel(BeetstraDrag, "beetstra")

@@ -1,0 +1,100 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: the CPM grid of an OpenFOAM mesh (see cpmMeshGrid.H).
+\*---------------------------------------------------------------------------*/
+#include "cpmMeshGrid.H"
+
+#include <mpi.h>
+#include <algorithm>
+#include <cmath>
+
+Foam::cpmMeshGrid::cpmMeshGrid(const fvMesh& mesh)
+:
+    grid_(gridOf(mesh)),
+    globalIndex_(mesh.nCells())
+{
+    const vectorField& C = mesh.C();
+    label misplaced = 0;
+    for (label celli = 0; celli < mesh.nCells(); ++celli)
+    {
+        const double p[3] = {C[celli].x(), C[celli].y(), C[celli].z()};
+        const std::size_t c = grid_.cellOf(p);
+        const cpm::Vec3 centre = grid_.cellCentre(c);
+        const double tol = 1e-6*grid_.minSpacing();
+        if (std::abs(centre[0] - p[0]) > tol || std::abs(centre[1] - p[1]) > tol
+         || std::abs(centre[2] - p[2]) > tol)
+        {
+            ++misplaced;
+        }
+        globalIndex_[celli] = label(c);
+    }
+    reduce(misplaced, sumOp<label>());
+    if (misplaced)
+    {
+        FatalErrorInFunction
+            << misplaced << " cell centres are not at the centres of the "
+            << grid_.cells(0) << " x " << grid_.cells(1) << " x " << grid_.cells(2)
+            << " uniform grid of the mesh's bounding box: the CPM coupling needs"
+            << " a uniform Cartesian mesh (one blockMesh block, simpleGrading 1)"
+            << exit(FatalError);
+    }
+}
+
+
+cpm::Grid Foam::cpmMeshGrid::gridOf(const fvMesh& mesh)
+{
+    // Global bounds and the smallest cell extent per axis give nx, ny, nz.
+    const boundBox& bb = mesh.bounds();   // global (reduced) bounds
+    vector minExtent(GREAT, GREAT, GREAT);
+    const pointField& pts = mesh.points();
+    forAll(mesh.cells(), celli)
+    {
+        const boundBox cellBox(pts, mesh.cellPoints(celli), false);
+        minExtent = min(minExtent, cellBox.span());
+    }
+    reduce(minExtent, minOp<vector>());
+
+    std::array<int, 3> n;
+    std::array<double, 3> lo, hi;
+    for (direction d = 0; d < 3; ++d)
+    {
+        lo[d] = bb.min()[d];
+        hi[d] = bb.max()[d];
+        n[d] = int(std::lround((hi[d] - lo[d])/minExtent[d]));
+    }
+    const label nCells = returnReduce(mesh.nCells(), sumOp<label>());
+    if (label(n[0])*n[1]*n[2] != nCells)
+    {
+        FatalErrorInFunction
+            << "the mesh has " << nCells << " cells, but its bounding box "
+            << bb << " and smallest cell size " << minExtent << " give a grid of "
+            << n[0] << " x " << n[1] << " x " << n[2] << " cells: the CPM"
+            << " coupling needs a uniform Cartesian mesh" << exit(FatalError);
+    }
+    return cpm::Grid(lo, hi, n);
+}
+
+
+void Foam::cpmMeshGrid::gather
+(
+    const double* local,
+    int ncomp,
+    std::vector<double>& global
+) const
+{
+    global.assign(ncomp*numCells(), 0.0);
+    forAll(globalIndex_, celli)
+    {
+        for (int k = 0; k < ncomp; ++k)
+        {
+            global[ncomp*globalIndex_[celli] + k] = local[ncomp*celli + k];
+        }
+    }
+    if (Pstream::parRun())
+    {
+        MPI_Allreduce
+        (
+            MPI_IN_PLACE, global.data(), int(global.size()),
+            MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD
+        );
+    }
+}

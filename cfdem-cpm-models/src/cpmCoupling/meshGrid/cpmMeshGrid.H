@@ -1,0 +1,44 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: the CPM grid of an OpenFOAM mesh.
+
+    The coupling works on one global uniform Cartesian grid (cpm::Grid), the
+    same one fix cpm uses, so both sides map eps_s identically. The mesh must
+    be that grid (a single-block blockMesh box, possibly decomposed): this
+    class checks it and maps each local cell to its global grid index.
+\*---------------------------------------------------------------------------*/
+#ifndef cpmMeshGrid_H
+#define cpmMeshGrid_H
+
+#include "fvMesh.H"
+#include "cpm/grid.hpp"
+
+#include <vector>
+
+namespace Foam
+{
+
+class cpmMeshGrid
+{
+    cpm::Grid grid_;
+    labelList globalIndex_;   // local cell -> global grid cell
+
+    static cpm::Grid gridOf(const fvMesh& mesh);
+
+public:
+    //- Fatal error (naming what does not match) unless the mesh is a
+    //  uniform Cartesian grid aligned with the axes
+    explicit cpmMeshGrid(const fvMesh& mesh);
+
+    const cpm::Grid& grid() const { return grid_; }
+    std::size_t numCells() const { return grid_.numCells(); }
+    const labelList& globalIndex() const { return globalIndex_; }
+
+    //- Scatters a local cell field (ncomp doubles per local cell) into a
+    //  zeroed global array (ncomp per grid cell) and sums it over the ranks,
+    //  so every rank holds the whole grid's field
+    void gather(const double* local, int ncomp, std::vector<double>& global) const;
+};
+
+} // End namespace Foam
+
+#endif
