@@ -12,3 +12,30 @@ target_link_libraries(cpmCouplingCheck PRIVATE OpenFOAM::finiteVolume liggghts::
 target_compile_options(cpmCouplingCheck PRIVATE -Wno-register)
 set_target_properties(cpmCouplingCheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin"
                       BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")
+
+# libcpmCoupling: the particle cloud and the model families (CFDEM's shape).
+file(GLOB_RECURSE CPM_COUPLING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cpmCoupling/*.C")
+file(GLOB_RECURSE _coupling_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cpmCoupling/*.H")
+set(_coupling_include_dirs)
+foreach(h IN LISTS _coupling_headers)
+  get_filename_component(_d "${h}" DIRECTORY)
+  list(APPEND _coupling_include_dirs "${_d}")
+endforeach()
+list(REMOVE_DUPLICATES _coupling_include_dirs)
+set_source_files_properties(${CPM_COUPLING_SOURCES} PROPERTIES LANGUAGE CXX)
+add_library(cpmCoupling SHARED ${CPM_COUPLING_SOURCES})
+target_include_directories(cpmCoupling PUBLIC ${_coupling_include_dirs})
+target_link_libraries(cpmCoupling PUBLIC OpenFOAM::finiteVolume liggghts::liggghts cpm::core MPI::MPI_CXX)
+target_compile_options(cpmCoupling PRIVATE -Wno-register)
+set_target_properties(cpmCoupling PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib"
+                      BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")
+
+# cpmFoam: the coupled solver (Model A/B, PISO), CPM or DEM.
+set(_cpmFoam applications/solvers/cpmFoam/cpmFoam.C)
+set_source_files_properties(${_cpmFoam} PROPERTIES LANGUAGE CXX)
+add_executable(cpmFoam ${_cpmFoam})
+target_include_directories(cpmFoam PRIVATE applications/solvers/cpmFoam)
+target_link_libraries(cpmFoam PRIVATE cpmCoupling)
+target_compile_options(cpmFoam PRIVATE -Wno-register)
+set_target_properties(cpmFoam PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin"
+                      BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")

@@ -6,10 +6,10 @@
       COM velocity column, equals G (signed) to rtol at every row.
   check_cpm_run.py pour LOG CELLS.vtk --eps-max E [--margin 0.02] [--interior-lo 0.55]
                    [--interior-margin 0.01] [--natoms N] [--zmax-column c_zmax --box-top H]
-      at no thermo row max cell eps_s (column f_cpm[1]) exceeds E + margin;
+      at no thermo row max cell eps_s (column cpm[1], as LIGGGHTS prints f_cpm[1]) exceeds E + margin;
       the atom count never changes; the interior mean eps_s of the settled
       bed in CELLS.vtk lies in [interior-lo, E + interior-margin].
-  check_cpm_run.py rest LOG --column c_meanspeed --from STEP --below 1e-3
+  check_cpm_run.py rest LOG --column vmean --from STEP --below 1e-3
       the column stays below the bound for every row with step >= STEP.
 Only the standard library is used.
 """
@@ -109,7 +109,7 @@ def interior_mean_eps(path, dense=0.3):
 
 def pour(args):
     rows = thermo_rows(args.log)
-    max_eps, atoms = column(rows, "f_cpm[1]"), column(rows, "Atoms")
+    max_eps, atoms = column(rows, "cpm[1]"), column(rows, "Atoms")
     worst = max(max_eps)
     worst_step = rows[max_eps.index(worst)]["Step"]
     print(f"max cell eps_s over {len(rows)} output steps: {worst:.4f} (step {worst_step:.0f}); "
@@ -168,7 +168,7 @@ def main():
     q.add_argument("--natoms", type=float, default=0)
     r = sub.add_parser("rest")
     r.add_argument("log")
-    r.add_argument("--column", default="c_meanspeed")
+    r.add_argument("--column", default="vmean")
     r.add_argument("--from", dest="first_step", type=float, default=0)
     r.add_argument("--below", type=float, default=1e-3)
     args = p.parse_args()

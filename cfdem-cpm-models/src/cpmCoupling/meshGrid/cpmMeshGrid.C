@@ -2,6 +2,7 @@
     CFD-CPM: the CPM grid of an OpenFOAM mesh (see cpmMeshGrid.H).
 \*---------------------------------------------------------------------------*/
 #include "cpmMeshGrid.H"
+#include "volFields.H"
 
 #include <mpi.h>
 #include <algorithm>
@@ -12,7 +13,7 @@ Foam::cpmMeshGrid::cpmMeshGrid(const fvMesh& mesh)
     grid_(gridOf(mesh)),
     globalIndex_(mesh.nCells())
 {
-    const vectorField& C = mesh.C();
+    const vectorField& C = mesh.C().primitiveField();
     label misplaced = 0;
     for (label celli = 0; celli < mesh.nCells(); ++celli)
     {

@@ -1,0 +1,113 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: cpmFoam
+
+    Transient incompressible gas-particle solver: the spec's volume-averaged
+    gas equations (Model A or B, PISO, semi-implicit drag) with the particles
+    in an in-process LIGGGHTS. The same solver and case run CPM (fix cpm,
+    one particle step per fluid step) or DEM (pair_style gran, N steps per
+    fluid step): the LIGGGHTS script named in constant/couplingProperties
+    decides. See docs/cpmFoam.md.
+
+    Usage (in the case's CFD/ folder):  cpmFoam [-parallel]
+\*---------------------------------------------------------------------------*/
+
+#include <mpi.h>
+
+#include "fvCFD.H"
+#include "pisoControl.H"
+#include "constrainHbyA.H"
+#include "OFstream.H"
+
+#include "cpmParticleCloud.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Gas-particle flow: volume-averaged incompressible gas (PISO) coupled"
+        " to LIGGGHTS in-process, CPM or DEM"
+    );
+
+    #include "setRootCase.H"
+
+    // With -parallel OpenFOAM has initialised MPI; serial runs need it for LIGGGHTS.
+    int mpiReady = 0;
+    MPI_Initialized(&mpiReady);
+    const bool ownMpi = !mpiReady;
+    if (ownMpi) MPI_Init(nullptr, nullptr);
+
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pisoControl piso(mesh);
+
+    #include "createFields.H"
+
+    scalar cumulativeContErr = 0;
+
+    // The cloud is destroyed (LIGGGHTS closed) before MPI is finalised.
+    {
+        cpmParticleCloud cloud(mesh, couplingProperties, rho.value(), nu.value());
+        const bool modelA = cloud.modelType() == cpmParticleCloud::ModelType::A;
+
+        cloud.initialise(voidfraction, Us, Ksl, KslUs);
+        voidfraction.oldTime();   // ddt(eps_f) starts from the initial particles
+
+        // Pressure drop between two patches, for fluidisation checks
+        const wordList dpPatches
+        (
+            couplingProperties.lookupOrDefault<wordList>("pressureDropPatches", wordList({"inlet", "outlet"}))
+        );
+        const label patchA = mesh.boundaryMesh().findPatchID(dpPatches[0]);
+        const label patchB = mesh.boundaryMesh().findPatchID(dpPatches[1]);
+        autoPtr<OFstream> dpFile;
+        if (Pstream::master() && patchA >= 0 && patchB >= 0)
+        {
+            mkDir(runTime.path()/"postProcessing");
+            dpFile.reset(new OFstream(runTime.path()/"postProcessing"/"pressureDrop.dat"));
+            dpFile() << "# time  p(" << dpPatches[0] << ") - p(" << dpPatches[1]
+                     << ") [Pa], area averages; particles" << nl;
+        }
+
+        Info<< "\nStarting time loop\n" << endl;
+        while (runTime.loop())
+        {
+            Info<< "Time = " << runTime.timeName() << nl << endl;
+
+            cloud.evolve(U, p, voidfraction, Us, Ksl, KslUs);
+            // eps_f in front of grad p and tau_f: Model A eps_f, Model B 1
+            volScalarField pressureWeight("pressureWeight", voidfraction);
+            if (!modelA) pressureWeight == dimensionedScalar("one", dimless, 1.0);
+            const surfaceScalarField voidfractionf(fvc::interpolate(voidfraction));
+
+            #include "UEqn.H"
+
+            while (piso.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (patchA >= 0 && patchB >= 0)
+            {
+                const auto patchMean = [&](label patchi)
+                {
+                    const scalarField& magSf = mesh.magSf().boundaryField()[patchi];
+                    return gSum(magSf*p.boundaryField()[patchi])/gSum(magSf);
+                };
+                const scalar dp = rho.value()*(patchMean(patchA) - patchMean(patchB));
+                if (dpFile.valid())
+                {
+                    dpFile() << runTime.value() << " " << dp << " " << cloud.totalParticles() << endl;
+                }
+            }
+
+            cloud.log(runTime);
+            runTime.write();
+            runTime.printExecutionTime(Info);
+        }
+    }
+
+    if (ownMpi) MPI_Finalize();
+    Info<< "End\n" << endl;
+    return 0;
+}

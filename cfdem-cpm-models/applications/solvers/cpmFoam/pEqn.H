@@ -1,0 +1,44 @@
+// cpmFoam: PISO pressure correction for the volume-averaged continuity
+// d(eps_f)/dt + div(eps_f u_f) = 0 (spec section 2).
+{
+    const volScalarField rAU(1.0/UEqn.A());
+    const surfaceScalarField rAUf(fvc::interpolate(rAU));
+    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+    surfaceScalarField phiHbyA("phiHbyA", voidfractionf*fvc::flux(HbyA));
+
+    // u = HbyA - rAU w grad p with w = eps_f (A) or 1 (B), so the
+    // superficial flux is eps_f HbyA_f - eps_f w rAU snGrad(p) |S_f|
+    const surfaceScalarField Dp("Dp", voidfractionf*fvc::interpolate(pressureWeight)*rAUf);
+
+    while (piso.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqn
+        (
+            fvm::laplacian(Dp, p) == fvc::div(phiHbyA) + fvc::ddt(voidfraction)
+        );
+        pEqn.setReference(pRefCell, pRefValue);
+        pEqn.solve(mesh.solver(p.select(piso.finalInnerIter())));
+        if (piso.finalNonOrthogonalIter())
+        {
+            phi = phiHbyA - pEqn.flux();
+        }
+    }
+
+    // Continuity error of the volume-averaged equation
+    {
+        const volScalarField contErr(fvc::ddt(voidfraction) + fvc::div(phi));
+        const scalar sumLocalContErr =
+            runTime.deltaTValue()*mag(contErr)().weightedAverage(mesh.V()).value();
+        const scalar globalContErr =
+            runTime.deltaTValue()*contErr.weightedAverage(mesh.V()).value();
+        cumulativeContErr += globalContErr;
+        if (piso.finalInnerIter())
+        {
+            Info<< "time step continuity errors : sum local = " << sumLocalContErr
+                << ", global = " << globalContErr << ", cumulative = " << cumulativeContErr << endl;
+        }
+    }
+
+    U = HbyA - rAU*pressureWeight*fvc::grad(p);
+    U.correctBoundaryConditions();
+}

@@ -1,0 +1,241 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: cpmParticleCloud (see cpmParticleCloud.H).
+\*---------------------------------------------------------------------------*/
+#include "cpmParticleCloud.H"
+
+#include <mpi.h>
+#include <algorithm>
+#include <cmath>
+
+#include "cpm/grid.hpp"
+#include "cpm/mapping.hpp"
+
+namespace
+{
+constexpr int kGas = 7;       // u_f (3), grad p (3), eps_f
+constexpr int kMapped = 8;    // V, K, K u (3), V u (3)
+}
+
+Foam::cpmParticleCloud::cpmParticleCloud
+(
+    const fvMesh& mesh,
+    const dictionary& couplingDict,
+    scalar rho,
+    scalar nu
+)
+:
+    mesh_(mesh),
+    dict_(couplingDict),
+    modelType_(ModelType::A),
+    minVoidfraction_(couplingDict.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
+    logInterval_(couplingDict.lookupOrDefault<label>("logInterval", 10)),
+    grid_(mesh),
+    drag_(dragModel::New(couplingDict)),
+    voidFraction_(voidFractionModel::New(couplingDict, grid_.grid())),
+    locate_(locateModel::New(couplingDict, mesh, grid_)),
+    exchange_(dataExchangeModel::New(couplingDict, mesh.time().path())),
+    particleSteps_(1),
+    initialParticles_(0),
+    lostParticles_(0),
+    outsideMesh_(0),
+    couplingSteps_(0),
+    wallStart_(std::chrono::steady_clock::now()),
+    simStart_(mesh.time().value())
+{
+    const word type(couplingDict.get<word>("modelType"));
+    if (type == "A") modelType_ = ModelType::A;
+    else if (type == "B") modelType_ = ModelType::B;
+    else
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "modelType " << type << " is not valid: use A or B" << exit(FatalIOError);
+    }
+    fluid_.density = rho;
+    fluid_.viscosity = rho*nu;
+
+    // DEM runs N particle steps per fluid step; CPM runs one.
+    const scalar dtFluid = mesh.time().deltaTValue();
+    const double dtParticle = exchange_->particleTimeStep();
+    const double ratio = dtFluid/dtParticle;
+    particleSteps_ = label(std::lround(ratio));
+    if (particleSteps_ < 1 || std::abs(ratio - particleSteps_) > 1e-6*ratio)
+    {
+        FatalErrorInFunction
+            << "the fluid time step " << dtFluid << " s is not a whole multiple of the"
+            << " LIGGGHTS time step " << dtParticle << " s" << exit(FatalError);
+    }
+    initialParticles_ = exchange_->totalParticles();
+    Info<< "cpmParticleCloud: modelType " << type << ", " << initialParticles_ << " particles, grid "
+        << grid_.grid().cells(0) << " x " << grid_.grid().cells(1) << " x " << grid_.grid().cells(2)
+        << ", " << particleSteps_ << " particle step(s) of " << dtParticle << " s per fluid step" << endl;
+}
+
+
+void Foam::cpmParticleCloud::pushToParticles
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& voidfraction
+)
+{
+    // p is kinematic (p/rho_f), as in OpenFOAM's incompressible solvers
+    const volVectorField gradP(fluid_.density*fvc::grad(p));
+    std::vector<double> local(kGas*mesh_.nCells());
+    forAll(U, celli)
+    {
+        double* v = &local[kGas*celli];
+        for (direction d = 0; d < 3; ++d)
+        {
+            v[d] = U[celli][d];
+            v[3 + d] = gradP[celli][d];
+        }
+        v[6] = voidfraction[celli];
+    }
+    grid_.gather(local.data(), kGas, gasOnGrid_);
+
+    const cpm::Grid& g = grid_.grid();
+    localParticles atoms = exchange_->particles();
+    for (std::size_t i = 0; i < atoms.size(); ++i)
+    {
+        const cpm::ParticleStencil s = cpm::computeStencil(g, atoms.position.at(i));
+        double gas[kGas];
+        cpm::interpolateFixed<kGas>(g, s, gasOnGrid_.data(), gas);   // spec section 4
+        const double* v = atoms.velocity.at(i);
+        const double slip = std::sqrt
+        (
+            (gas[0] - v[0])*(gas[0] - v[0]) + (gas[1] - v[1])*(gas[1] - v[1]) + (gas[2] - v[2])*(gas[2] - v[2])
+        );
+        cpm::DragInput in;
+        in.epsF = gas[6];
+        in.slip = slip;
+        in.diameter = 2.0*atoms.radius[i];
+        in.fluid = fluid_;
+        const double volume = cpm::sphereVolume(atoms.radius[i]);
+        double K = drag_->coefficient(volume, in);                     // spec section 3
+        double* uf = atoms.fluidVelocity.at(i);
+        double* force = atoms.explicitForce.at(i);
+        for (direction d = 0; d < 3; ++d)
+        {
+            uf[d] = gas[d];
+            force[d] = modelType_ == ModelType::A ? -volume*gas[3 + d] : 0.0;   // spec section 2
+        }
+        if (modelType_ == ModelType::B) K /= std::max(gas[6], minVoidfraction_);
+        atoms.dragCoefficient[i] = K;
+    }
+}
+
+
+void Foam::cpmParticleCloud::mapToGrid
+(
+    volScalarField& voidfraction,
+    volVectorField& Us,
+    volScalarField& Ksl,
+    volVectorField& KslUs
+)
+{
+    localParticles atoms = exchange_->particles();
+    const std::size_t n = atoms.size();
+    perParticle_.assign(kMapped*n, 0.0);
+    List<point> where(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double* x = atoms.position.at(i);
+        where[i] = point(x[0], x[1], x[2]);
+    }
+    labelList cells;
+    locate_->locate(where, cells);
+    label outside = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (cells[i] < 0) { ++outside; continue; }   // counted, not mapped
+        const double V = cpm::sphereVolume(atoms.radius[i]);
+        const double K = atoms.dragCoefficient[i];
+        const double* u = atoms.velocity.at(i);
+        double* out = &perParticle_[kMapped*i];
+        out[0] = V;
+        out[1] = K;
+        for (direction d = 0; d < 3; ++d)
+        {
+            out[2 + d] = K*u[d];
+            out[5 + d] = V*u[d];
+        }
+    }
+    outsideMesh_ = returnReduce(outside, sumOp<label>());
+
+    cellSums_.assign(kMapped*grid_.numCells(), 0.0);
+    voidFraction_->map
+    (
+        {atoms.position.data, n}, {atoms.radius.data, n}, perParticle_.data(), kMapped, cellSums_.data()
+    );
+    if (Pstream::parRun())
+    {
+        MPI_Allreduce(MPI_IN_PLACE, cellSums_.data(), int(cellSums_.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    }
+
+    const double Vcell = grid_.grid().cellVolume();
+    const double rho = fluid_.density;
+    const labelList& global = grid_.globalIndex();
+    scalarField& eps = voidfraction.primitiveFieldRef();
+    forAll(global, celli)
+    {
+        const double* s = &cellSums_[kMapped*global[celli]];
+        eps[celli] = max(1.0 - s[0]/Vcell, minVoidfraction_);    // eq. 18, [choice] floor
+        Ksl[celli] = s[1]/(Vcell*rho);                           // K_c / rho_f [1/s]
+        for (direction d = 0; d < 3; ++d)
+        {
+            KslUs[celli][d] = s[2 + d]/(Vcell*rho);
+            Us[celli][d] = s[0] > 0 ? s[5 + d]/s[0] : 0.0;
+        }
+    }
+    voidfraction.correctBoundaryConditions();
+    Us.correctBoundaryConditions();
+    Ksl.correctBoundaryConditions();
+    KslUs.correctBoundaryConditions();
+}
+
+
+void Foam::cpmParticleCloud::initialise
+(
+    volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
+)
+{
+    mapToGrid(voidfraction, Us, Ksl, KslUs);
+    Ksl = dimensionedScalar(Ksl.dimensions(), Zero);   // no drag known before the first exchange
+    KslUs = dimensionedVector(KslUs.dimensions(), Zero);
+    wallStart_ = std::chrono::steady_clock::now();
+}
+
+
+void Foam::cpmParticleCloud::evolve
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& voidfraction,
+    volVectorField& Us,
+    volScalarField& Ksl,
+    volVectorField& KslUs
+)
+{
+    pushToParticles(U, p, voidfraction);
+    exchange_->run(particleSteps_);
+    mapToGrid(voidfraction, Us, Ksl, KslUs);
+    lostParticles_ = initialParticles_ - exchange_->totalParticles();
+    ++couplingSteps_;
+}
+
+
+void Foam::cpmParticleCloud::log(const Time& runTime)
+{
+    if (couplingSteps_ % logInterval_ != 0 && !runTime.writeTime()) return;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+    const double simulated = runTime.value() - simStart_;
+    const double rate = wall > 0 ? couplingSteps_/wall : 0;
+    const double eta = simulated > 0 ? wall*(runTime.endTime().value() - runTime.value())/simulated : 0;
+    const label etaS = label(eta);
+    Info<< "cpmFoam: t = " << runTime.timeName() << " s, " << couplingSteps_ << " coupling steps, "
+        << rate << " steps/s, " << wall/max(simulated, SMALL) << " s wall per simulated s, ETA "
+        << etaS/3600 << "h" << (etaS/60)%60 << "m" << etaS%60 << "s; particles "
+        << exchange_->totalParticles() << " (lost " << lostParticles_ << ", outside the mesh "
+        << outsideMesh_ << ")" << endl;
+}

@@ -1,0 +1,93 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: cpmParticleCloud -- the particles as the gas solver sees them.
+
+    Holds the in-process LIGGGHTS (dataExchangeModel) and the model families
+    (dragModel, voidFractionModel, locateModel) selected in
+    constant/couplingProperties, and does one coupling step:
+
+      1. gas fields (u_f, grad p, eps_f) onto the global CPM grid;
+      2. per local atom: trilinear interpolation, drag coefficient K_i,
+         fluid velocity and explicit force into LIGGGHTS' per-atom arrays;
+      3. LIGGGHTS advances dt_fluid (CPM: 1 step; DEM: N = dt_fluid/dt_DEM);
+      4. particles mapped back: eps_s, K_c, K_c U_s and U_s per cell.
+
+    Model A: K_i = V_i beta/eps_s, explicit force -V_i grad p (spec section 2);
+    Model B: K_i / eps_f, no explicit pressure force (as CFDEM's modelType B).
+\*---------------------------------------------------------------------------*/
+#ifndef cpmParticleCloud_H
+#define cpmParticleCloud_H
+
+#include "fvCFD.H"
+#include "cpmMeshGrid.H"
+#include "dragModel.H"
+#include "voidFractionModel.H"
+#include "locateModel.H"
+#include "dataExchangeModel.H"
+
+#include <chrono>
+#include <vector>
+
+namespace Foam
+{
+
+class cpmParticleCloud
+{
+public:
+    enum class ModelType { A, B };
+
+private:
+    const fvMesh& mesh_;
+    const dictionary& dict_;
+    ModelType modelType_;
+    cpm::FluidProperties fluid_;
+    scalar minVoidfraction_;
+    label logInterval_;
+    cpmMeshGrid grid_;
+    autoPtr<dragModel> drag_;
+    autoPtr<voidFractionModel> voidFraction_;
+    autoPtr<locateModel> locate_;
+    autoPtr<dataExchangeModel> exchange_;
+    label particleSteps_;   // particle steps per coupling step
+
+    std::vector<double> gasOnGrid_;     // 7 per cell: u_f, grad p [Pa/m], eps_f
+    std::vector<double> perParticle_;   // 8 per atom: V, K, K u, V u
+    std::vector<double> cellSums_;      // 8 per cell
+
+    // bookkeeping for the log
+    double initialParticles_, lostParticles_;
+    label outsideMesh_, couplingSteps_;
+    std::chrono::steady_clock::time_point wallStart_;
+    scalar simStart_;
+
+    void pushToParticles(const volVectorField& U, const volScalarField& p, const volScalarField& voidfraction);
+    void mapToGrid
+    (
+        volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
+    );
+
+public:
+    cpmParticleCloud(const fvMesh& mesh, const dictionary& couplingDict, scalar rho, scalar nu);
+
+    ModelType modelType() const { return modelType_; }
+    const cpmMeshGrid& grid() const { return grid_; }
+    const locateModel& locate() const { return locate_(); }
+    dataExchangeModel& exchange() { return exchange_(); }
+    double totalParticles() const { return exchange_->totalParticles(); }
+
+    //- Maps the particles as they are (before the first step)
+    void initialise(volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs);
+
+    //- One coupling step (see above). U interstitial, p kinematic.
+    void evolve
+    (
+        const volVectorField& U, const volScalarField& p,
+        volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
+    );
+
+    //- Every logInterval coupling steps: time, speed, ETA, particle counts
+    void log(const Time& runTime);
+};
+
+} // End namespace Foam
+
+#endif
