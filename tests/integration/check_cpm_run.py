@@ -9,8 +9,10 @@
       at no thermo row max cell eps_s (column cpm[1], as LIGGGHTS prints f_cpm[1]) exceeds E + margin;
       the atom count never changes; the interior mean eps_s of the settled
       bed in CELLS.vtk lies in [interior-lo, E + interior-margin].
-  check_cpm_run.py rest LOG --column vmean --from STEP --below 1e-3
-      the column stays below the bound for every row with step >= STEP.
+  check_cpm_run.py rest LOG --column vmean --from STEP [--to STEP] [--scale S] --below 1e-3
+      the column (times S) stays below the bound for every row with
+      STEP_from <= step <= STEP_to (e.g. a mean displacement divided by its
+      time window: --column dmean --scale 2 for 0.5 s).
 Only the standard library is used.
 """
 import argparse
@@ -137,12 +139,12 @@ def pour(args):
 
 
 def rest(args):
-    rows = [r for r in thermo_rows(args.log) if r["Step"] >= args.first_step]
+    rows = [r for r in thermo_rows(args.log) if args.first_step <= r["Step"] <= args.last_step]
     if not rows:
-        fail(f"no thermo rows with step >= {args.first_step}")
-    values = column(rows, args.column)
-    print(f"{args.column} for steps >= {args.first_step:.0f}: max {max(values):.3e}, last {values[-1]:.3e}; "
-          f"bound {args.below:g}")
+        fail(f"no thermo rows with {args.first_step} <= step <= {args.last_step}")
+    values = [args.scale * v for v in column(rows, args.column)]
+    print(f"{args.scale:g} x {args.column} for steps {args.first_step:.0f}..{rows[-1]['Step']:.0f}: "
+          f"max {max(values):.3e}, last {values[-1]:.3e}; bound {args.below:g}")
     if max(values) >= args.below:
         fail(f"{args.column} reaches {max(values):.3e} >= {args.below:g}")
     print("check_cpm_run.py: OK")
@@ -170,6 +172,8 @@ def main():
     r.add_argument("log")
     r.add_argument("--column", default="vmean")
     r.add_argument("--from", dest="first_step", type=float, default=0)
+    r.add_argument("--to", dest="last_step", type=float, default=float("inf"))
+    r.add_argument("--scale", type=float, default=1.0)
     r.add_argument("--below", type=float, default=1e-3)
     args = p.parse_args()
     {"freefall": freefall, "pour": pour, "rest": rest}[args.mode](args)

@@ -63,8 +63,9 @@ int main(int argc, char *argv[])
         autoPtr<OFstream> dpFile;
         if (Pstream::master() && patchA >= 0 && patchB >= 0)
         {
-            mkDir(runTime.path()/"postProcessing");
-            dpFile.reset(new OFstream(runTime.path()/"postProcessing"/"pressureDrop.dat"));
+            const fileName dir(runTime.rootPath()/runTime.globalCaseName()/"postProcessing");
+            mkDir(dir);
+            dpFile.reset(new OFstream(dir/"pressureDrop.dat"));
             dpFile() << "# time  p(" << dpPatches[0] << ") - p(" << dpPatches[1]
                      << ") [Pa], area averages; particles" << nl;
         }
@@ -86,6 +87,8 @@ int main(int argc, char *argv[])
             {
                 #include "pEqn.H"
             }
+
+            #include "continuityErrors.H"
 
             if (patchA >= 0 && patchB >= 0)
             {

@@ -24,21 +24,6 @@
         }
     }
 
-    // Continuity error of the volume-averaged equation
-    {
-        const volScalarField contErr(fvc::ddt(voidfraction) + fvc::div(phi));
-        const scalar sumLocalContErr =
-            runTime.deltaTValue()*mag(contErr)().weightedAverage(mesh.V()).value();
-        const scalar globalContErr =
-            runTime.deltaTValue()*contErr.weightedAverage(mesh.V()).value();
-        cumulativeContErr += globalContErr;
-        if (piso.finalInnerIter())
-        {
-            Info<< "time step continuity errors : sum local = " << sumLocalContErr
-                << ", global = " << globalContErr << ", cumulative = " << cumulativeContErr << endl;
-        }
-    }
-
     U = HbyA - rAU*pressureWeight*fvc::grad(p);
     U.correctBoundaryConditions();
 }

@@ -33,7 +33,7 @@ Foam::cpmParticleCloud::cpmParticleCloud
     drag_(dragModel::New(couplingDict)),
     voidFraction_(voidFractionModel::New(couplingDict, grid_.grid())),
     locate_(locateModel::New(couplingDict, mesh, grid_)),
-    exchange_(dataExchangeModel::New(couplingDict, mesh.time().path())),
+    exchange_(dataExchangeModel::New(couplingDict, mesh.time().rootPath()/mesh.time().globalCaseName())),
     particleSteps_(1),
     initialParticles_(0),
     lostParticles_(0),

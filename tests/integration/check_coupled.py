@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Physics checks on cpmFoam runs (standard library only).
+
+  check_coupled.py ergun DP_FILE --U U --d D --eps-s E --L L [--rho R --mu M] [--rtol 0.05]
+      last pressure drop of postProcessing/pressureDrop.dat vs the Ergun
+      equation for superficial velocity U through a bed of length L.
+  check_coupled.py weight DP_FILE --mass M --area A [--from T] [--rtol 0.03]
+      time-averaged pressure drop (t >= T) vs the bed weight M g / A.
+  check_coupled.py compare DP_A DP_B [--from T] [--rtol 0.03]
+      time-averaged pressure drops of two runs agree.
+  check_coupled.py count DP_FILE
+      the particle count (last column) never changes.
+  check_coupled.py terminal LIGGGHTS_LOG --column vz --d D --rho-p RP [--rho R --mu M]
+                   [--from STEP] [--rtol 0.02]
+      the settling velocity reaches the terminal velocity of the Gidaspow
+      (Wen-Yu, eps_f -> 1) drag law: m g = K(u) u.
+  check_coupled.py continuity LOG [--below 1e-6]
+      the time-step continuity errors (sum local) stay below the bound.
+"""
+import argparse
+import math
+import sys
+
+G = 9.81
+
+
+def fail(msg):
+    sys.exit("check_coupled.py: FAILED: " + msg)
+
+
+def read_dp(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(x) for x in line.split()])
+    if not rows:
+        fail(f"no data in {path}")
+    return rows
+
+
+def mean_dp(path, t0):
+    rows = [r for r in read_dp(path) if r[0] >= t0]
+    if not rows:
+        fail(f"no rows with t >= {t0} in {path}")
+    return sum(r[1] for r in rows) / len(rows), len(rows)
+
+
+def ergun(args):
+    es, ef = args.eps_s, 1 - args.eps_s
+    per_length = (150 * es ** 2 * args.mu * args.U / (ef ** 3 * args.d ** 2)
+                  + 1.75 * args.rho * es * args.U ** 2 / (ef ** 3 * args.d))
+    expected = per_length * args.L
+    got = read_dp(args.dp)[-1][1]
+    rel = abs(got - expected) / expected
+    print(f"pressure drop {got:.5g} Pa vs Ergun {expected:.5g} Pa (U = {args.U} m/s): relative difference {rel:.3%}")
+    if rel > args.rtol:
+        fail(f"{rel:.3%} > {args.rtol:.1%}")
+    print("check_coupled.py: OK")
+
+
+def weight(args):
+    dp, n = mean_dp(args.dp, args.t0)
+    expected = args.mass * G / args.area
+    rel = abs(dp - expected) / expected
+    print(f"time-averaged pressure drop {dp:.5g} Pa over {n} steps vs bed weight/area {expected:.5g} Pa: "
+          f"relative difference {rel:.3%}")
+    if rel > args.rtol:
+        fail(f"{rel:.3%} > {args.rtol:.1%}")
+    print("check_coupled.py: OK")
+
+
+def compare(args):
+    a, na = mean_dp(args.dp, args.t0)
+    b, nb = mean_dp(args.other, args.t0)
+    rel = abs(a - b) / max(abs(a), abs(b))
+    print(f"time-averaged pressure drops {a:.5g} Pa and {b:.5g} Pa: relative difference {rel:.3%}")
+    if rel > args.rtol:
+        fail(f"{rel:.3%} > {args.rtol:.1%}")
+    print("check_coupled.py: OK")
+
+
+def count(args):
+    rows = read_dp(args.dp)
+    counts = {r[-1] for r in rows}
+    print(f"particle count over {len(rows)} steps: {sorted(counts)}")
+    if len(counts) != 1:
+        fail("the particle count changed")
+    print("check_coupled.py: OK")
+
+
+def terminal_velocity(d, rho_p, rho, mu):
+    """m g = V 0.75 Cd rho u^2 / d (Wen-Yu at eps_f = 1), Cd from Re = rho u d / mu."""
+    def residual(u):
+        re = rho * u * d / mu
+        cd = 24 / re * (1 + 0.15 * re ** 0.687) if re < 1000 else 0.44
+        return 0.75 * cd * rho * u * u / d - rho_p * G
+    lo, hi = 1e-9, 100.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if residual(mid) > 0:
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi)
+
+
+def thermo_column(path, name, first_step):
+    values, header = [], None
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if w and w[0] == "Step":
+                header = w
+                continue
+            if header is None or len(w) != len(header):
+                continue
+            try:
+                row = dict(zip(header, map(float, w)))
+            except ValueError:
+                continue
+            if row["Step"] >= first_step:
+                values.append(row[name])
+    if not values:
+        fail(f"no thermo column {name} rows with step >= {first_step} in {path}")
+    return values
+
+
+def terminal(args):
+    expected = terminal_velocity(args.d, args.rho_p, args.rho, args.mu)
+    got = abs(thermo_column(args.log, args.column, args.first_step)[-1])
+    rel = abs(got - expected) / expected
+    print(f"settling velocity {got:.5g} m/s vs terminal velocity {expected:.5g} m/s: relative difference {rel:.3%}")
+    if rel > args.rtol:
+        fail(f"{rel:.3%} > {args.rtol:.1%}")
+    print("check_coupled.py: OK")
+
+
+def continuity(args):
+    worst, n = 0.0, 0
+    with open(args.log) as f:
+        for line in f:
+            if line.startswith("time step continuity errors"):
+                worst = max(worst, abs(float(line.split("sum local =")[1].split(",")[0])))
+                n += 1
+    if n == 0:
+        fail(f"no continuity error lines in {args.log}")
+    print(f"largest time-step continuity error (sum local): {worst:.3e}; bound {args.below:g}")
+    if worst > args.below:
+        fail("continuity error too large")
+    print("check_coupled.py: OK")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="mode", required=True)
+    fluid = argparse.ArgumentParser(add_help=False)
+    fluid.add_argument("--rho", type=float, default=1.2)
+    fluid.add_argument("--mu", type=float, default=1.8e-5)
+    e = sub.add_parser("ergun", parents=[fluid])
+    e.add_argument("dp")
+    for k in ("--U", "--d", "--eps-s", "--L"):
+        e.add_argument(k, type=float, required=True)
+    e.add_argument("--rtol", type=float, default=0.05)
+    w = sub.add_parser("weight")
+    w.add_argument("dp")
+    w.add_argument("--mass", type=float, required=True)
+    w.add_argument("--area", type=float, required=True)
+    w.add_argument("--from", dest="t0", type=float, default=0)
+    w.add_argument("--rtol", type=float, default=0.03)
+    c = sub.add_parser("compare")
+    c.add_argument("dp")
+    c.add_argument("other")
+    c.add_argument("--from", dest="t0", type=float, default=0)
+    c.add_argument("--rtol", type=float, default=0.03)
+    n = sub.add_parser("count")
+    n.add_argument("dp")
+    t = sub.add_parser("terminal", parents=[fluid])
+    t.add_argument("log")
+    t.add_argument("--column", default="vz")
+    t.add_argument("--d", type=float, required=True)
+    t.add_argument("--rho-p", type=float, required=True)
+    t.add_argument("--from", dest="first_step", type=float, default=0)
+    t.add_argument("--rtol", type=float, default=0.02)
+    q = sub.add_parser("continuity")
+    q.add_argument("log")
+    q.add_argument("--below", type=float, default=1e-6)
+    args = p.parse_args()
+    {"ergun": ergun, "weight": weight, "compare": compare, "count": count, "terminal": terminal,
+     "continuity": continuity}[args.mode](args)
+
+
+if __name__ == "__main__":
+    main()

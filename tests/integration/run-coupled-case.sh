@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Runs a cpmFoam case from a fresh copy.
+#   run-coupled-case.sh BIN_DIR CASE_SRC WORKDIR NP [KEY=VALUE ...]
+# KEY=VALUE pairs are written into CFD/constant/caseParameters (e.g.
+# inletVelocity=0.1); the special key script=FILE selects the LIGGGHTS script
+# (liggghtsScript in couplingProperties) and endTime=T the end time.
+# NP > 1 decomposes the mesh (decomposeParDict's numberOfSubdomains is set
+# to NP) and runs mpirun -np NP cpmFoam -parallel. Logs stay in WORKDIR/CFD.
+set -euo pipefail
+bin=$1; src=$2; work=$3; np=$4; shift 4
+here=$(cd "$(dirname "$0")" && pwd)
+common=$(cd "$here/../../cases/common" && pwd)
+rm -rf "$work"; mkdir -p "$work"
+cp -r "$src/." "$work/"
+bash "$common/prepare-case.sh" "$work"
+cd "$work/CFD"
+for kv in "$@"; do
+  key=${kv%%=*}; value=${kv#*=}
+  case "$key" in
+    script) sed -i "s|liggghtsScript .*|liggghtsScript  \"$value\";|" constant/couplingProperties ;;
+    endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
+    modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;
+    *) if grep -q "^$key " constant/caseParameters; then
+         sed -i "s|^$key .*|$key $value;|" constant/caseParameters
+       else
+         echo "$key $value;" >> constant/caseParameters
+       fi ;;
+  esac
+done
+export PATH="$bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; exit 1; }
+if [ "$np" -gt 1 ]; then
+  sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/; s/n (1 1 [0-9]*)/n (1 1 $np)/" system/decomposeParDict
+  decomposePar -force > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
+  mpirun -np "$np" --oversubscribe -x OMPI_ALLOW_RUN_AS_ROOT -x OMPI_ALLOW_RUN_AS_ROOT_CONFIRM -x WM_PROJECT_DIR \
+    cpmFoam -parallel > log.cpmFoam 2>&1 || { tail -n 40 log.cpmFoam; exit 1; }
+else
+  cpmFoam > log.cpmFoam 2>&1 || { tail -n 40 log.cpmFoam; exit 1; }
+fi
+grep "cpmFoam: t =" log.cpmFoam | tail -n 1
