@@ -6,7 +6,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${CFDCPM_BUILD_DIR:-$root/build}
-case_name=${1:-smoke}
+case_name=${1:-goldschmidt}
 [ $# -gt 0 ] && shift
 src=$root/cases/$case_name
 if [ ! -x "$src/Allrun" ]; then
@@ -24,7 +24,7 @@ if [ -e "$out" ]; then
 fi
 mkdir -p "$(dirname "$out")"
 cp -r "$src" "$out"
-export PATH="$build/bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+export PATH="$build/bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam} CFDCPM_CASES_COMMON=$root/cases/common
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 echo "run-main.sh: running $case_name in $out"
 cd "$out"

@@ -143,3 +143,57 @@ if(TARGET cpmCouplingCheck)
     set_tests_properties(openfoam_coupling_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
   endforeach()
 endif()
+
+# ---- coupled gas-particle runs: cpmFoam (issue 5) --------------------------
+if(TARGET cpmFoam)
+  set(RUN_CASE bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/run-coupled-case.sh ${PROJECT_BINARY_DIR}/bin)
+  set(CHECK_COUPLED "${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_coupled.py")
+  set(TEST_CASES ${PROJECT_SOURCE_DIR}/cases/tests)
+  string(JOIN " " _run_case ${RUN_CASE})
+
+  # coupled_test(NAME NP CASE "KEY=VALUE..." CHECK [FIXTURE_SETUP f] [FIXTURE_REQUIRED f])
+  function(coupled_test name np case params check)
+    cmake_parse_arguments(T "" "SETUP;REQUIRES" "" ${ARGN})
+    set(_work ${TEST_WORK}/${name})
+    add_test(NAME ${name}
+      COMMAND bash -c "${_run_case} ${TEST_CASES}/${case} ${_work} ${np} ${params} && cd ${_work}/CFD && ${check}")
+    set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS ${np})
+    if(T_SETUP)
+      set_tests_properties(${name} PROPERTIES FIXTURES_SETUP ${T_SETUP})
+    endif()
+    if(T_REQUIRES)
+      set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED ${T_REQUIRES})
+    endif()
+  endfunction()
+
+  # (1) a single particle settling in still gas reaches the terminal velocity
+  foreach(mode cpm dem)
+    coupled_test(coupled_settling_${mode} 1 settling "mode=${mode}"
+      "${CHECK_COUPLED} terminal log.liggghts --d 1e-4 --rho-p 2500 --rtol 0.02")
+  endforeach()
+
+  # (2) fixed packed bed: pressure drop vs Ergun at three flow rates
+  set(_ergun "--d 1.14e-3 --eps-s 0.397177 --L 0.1 --rtol 0.05")
+  foreach(U 0.02 0.05 0.1)
+    coupled_test(coupled_packed_bed_U${U} 1 packedBed "inletVelocity=${U}"
+      "${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U ${U} ${_ergun} && ${CHECK_COUPLED} continuity log.cpmFoam"
+      SETUP packed_bed_U${U})
+  endforeach()
+  # (5) the same on two ranks (decomposePar + LIGGGHTS processors)
+  coupled_test(coupled_packed_bed_np2 2 packedBed "inletVelocity=0.05"
+    "${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 ${_ergun} \
+     && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_packed_bed_U0.05/CFD/postProcessing/pressureDrop.dat --rtol 0.03"
+    REQUIRES packed_bed_U0.05)
+
+  # (3) + (4) a bed fluidised at about 2 U_mf: time-averaged pressure drop =
+  # bed weight / area; particle count constant; continuity errors small
+  set(_bed_mass 0.0152681403)   # 11,664 x 2500 kg/m^3 x pi/6 (1 mm)^3
+  set(_fluidized_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass ${_bed_mass} --area 4e-4 --from 0.3 --rtol 0.03 \
+     && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat && ${CHECK_COUPLED} continuity log.cpmFoam")
+  coupled_test(coupled_fluidized_bed_cpm 1 fluidizedBed "mode=cpm" "${_fluidized_checks}" SETUP fluidized_np1)
+  coupled_test(coupled_fluidized_bed_cpm_np2 2 fluidizedBed "mode=cpm" "${_fluidized_checks} \
+     && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_fluidized_bed_cpm/CFD/postProcessing/pressureDrop.dat --from 0.3 --rtol 0.03"
+    REQUIRES fluidized_np1)
+  # Model B on the same bed
+  coupled_test(coupled_fluidized_bed_cpm_modelB 1 fluidizedBed "mode=cpm modelType=B" "${_fluidized_checks}")
+endif()

@@ -3,11 +3,12 @@
 #   run-coupled-case.sh BIN_DIR CASE_SRC WORKDIR NP [KEY=VALUE ...]
 # KEY=VALUE pairs are written into CFD/constant/caseParameters (e.g.
 # inletVelocity=0.1); the special key script=FILE selects the LIGGGHTS script
-# (liggghtsScript in couplingProperties) and endTime=T the end time.
+# (liggghtsScript in couplingProperties), mode=cpm|dem the particle mode,
+# modelType=A|B the model and endTime=T the end time.
 # NP > 1 decomposes the mesh (decomposeParDict's numberOfSubdomains is set
 # to NP) and runs mpirun -np NP cpmFoam -parallel. Logs stay in WORKDIR/CFD.
 set -euo pipefail
-bin=$1; src=$2; work=$3; np=$4; shift 4
+bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd); work=$3; np=$4; shift 4
 here=$(cd "$(dirname "$0")" && pwd)
 common=$(cd "$here/../../cases/common" && pwd)
 rm -rf "$work"; mkdir -p "$work"
@@ -19,6 +20,7 @@ for kv in "$@"; do
   case "$key" in
     script) sed -i "s|liggghtsScript .*|liggghtsScript  \"$value\";|" constant/couplingProperties ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
+    mode) sed -i "s|^particleMode .*|particleMode        $value;|" constant/couplingProperties ;;
     modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;
     *) if grep -q "^$key " constant/caseParameters; then
          sed -i "s|^$key .*|$key $value;|" constant/caseParameters

@@ -19,6 +19,7 @@
 #include "OFstream.H"
 
 #include "cpmParticleCloud.H"
+#include "patchPressure.H"
 
 int main(int argc, char *argv[])
 {
@@ -67,7 +68,7 @@ int main(int argc, char *argv[])
             mkDir(dir);
             dpFile.reset(new OFstream(dir/"pressureDrop.dat"));
             dpFile() << "# time  p(" << dpPatches[0] << ") - p(" << dpPatches[1]
-                     << ") [Pa], area averages; particles" << nl;
+                     << ") [Pa], area averages extrapolated to the faces; particles" << nl;
         }
 
         Info<< "\nStarting time loop\n" << endl;
@@ -92,12 +93,10 @@ int main(int argc, char *argv[])
 
             if (patchA >= 0 && patchB >= 0)
             {
-                const auto patchMean = [&](label patchi)
-                {
-                    const scalarField& magSf = mesh.magSf().boundaryField()[patchi];
-                    return gSum(magSf*p.boundaryField()[patchi])/gSum(magSf);
-                };
-                const scalar dp = rho.value()*(patchMean(patchA) - patchMean(patchB));
+                const scalar dp = rho.value()*
+                (
+                    extrapolatedPatchPressure(mesh, p, patchA) - extrapolatedPatchPressure(mesh, p, patchB)
+                );
                 if (dpFile.valid())
                 {
                     dpFile() << runTime.value() << " " << dp << " " << cloud.totalParticles() << endl;

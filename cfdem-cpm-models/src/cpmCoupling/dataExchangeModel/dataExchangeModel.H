@@ -2,9 +2,10 @@
     CFD-CPM: dataExchangeModel -- how the gas solver talks to LIGGGHTS.
 
         dataExchangeModel  liggghtsInProcess;   // the only one so far
+        particleMode       cpm;    // cpm | dem: runs ../DEM/in.liggghts_<mode>
         liggghtsInProcessProps
         {
-            liggghtsScript  "../DEM/in.liggghts_cpm";   // relative to the case
+            liggghtsScript  "../DEM/my_script";   // optional: overrides particleMode's
         }
 
     In from LIGGGHTS: each rank's own atoms (positions, velocities, radii),

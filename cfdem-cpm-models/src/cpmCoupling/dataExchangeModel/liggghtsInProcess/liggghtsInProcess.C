@@ -50,8 +50,16 @@ public:
         lmp_(nullptr),
         firstRun_(true)
     {
+        // The one CPM/DEM switch: particleMode selects DEM/in.liggghts_<mode>
+        // unless liggghtsScript names a script explicitly.
+        const word mode(couplingDict.lookupOrDefault<word>("particleMode", "cpm"));
+        if (mode != "cpm" && mode != "dem")
+        {
+            FatalIOErrorInFunction(couplingDict)
+                << "particleMode " << mode << " is not valid: use cpm or dem" << exit(FatalIOError);
+        }
         const dictionary& props = couplingDict.optionalSubDict(typeName + "Props");
-        fileName script(props.lookupOrDefault<fileName>("liggghtsScript", "../DEM/in.liggghts"));
+        fileName script(props.lookupOrDefault<fileName>("liggghtsScript", "../DEM/in.liggghts_" + mode));
         script.expand();
         if (!script.isAbsolute()) script = casePath/script;
         if (!isFile(script))
