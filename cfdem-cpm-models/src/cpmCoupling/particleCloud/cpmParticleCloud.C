@@ -40,6 +40,9 @@ Foam::cpmParticleCloud::cpmParticleCloud
     outsideMesh_(0),
     couplingSteps_(0),
     wallStart_(std::chrono::steady_clock::now()),
+    pushSeconds_(0),
+    particleSeconds_(0),
+    mapSeconds_(0),
     simStart_(mesh.time().value())
 {
     const word type(couplingDict.get<word>("modelType"));
@@ -216,9 +219,21 @@ void Foam::cpmParticleCloud::evolve
     volVectorField& KslUs
 )
 {
+    using clock = std::chrono::steady_clock;
+    const auto seconds = [](clock::time_point a, clock::time_point b)
+    {
+        return std::chrono::duration<double>(b - a).count();
+    };
+    const auto t0 = clock::now();
     pushToParticles(U, p, voidfraction);
+    const auto t1 = clock::now();
     exchange_->run(particleSteps_);
+    const auto t2 = clock::now();
     mapToGrid(voidfraction, Us, Ksl, KslUs);
+    const auto t3 = clock::now();
+    pushSeconds_ += seconds(t0, t1);
+    particleSeconds_ += seconds(t1, t2);
+    mapSeconds_ += seconds(t2, t3);
     lostParticles_ = initialParticles_ - exchange_->totalParticles();
     ++couplingSteps_;
 }
@@ -238,4 +253,9 @@ void Foam::cpmParticleCloud::log(const Time& runTime)
         << etaS/3600 << "h" << (etaS/60)%60 << "m" << etaS%60 << "s; particles "
         << exchange_->totalParticles() << " (lost " << lostParticles_ << ", outside the mesh "
         << outsideMesh_ << ")" << endl;
+    const double share = wall > 0 ? 100.0/wall : 0;
+    Info<< "cpmFoam: wall time split: particles (LIGGGHTS) " << share*particleSeconds_
+        << "%, gas to particles " << share*pushSeconds_ << "%, particles to gas " << share*mapSeconds_
+        << "%, gas solver and output " << 100.0 - share*(particleSeconds_ + pushSeconds_ + mapSeconds_)
+        << "%" << endl;
 }

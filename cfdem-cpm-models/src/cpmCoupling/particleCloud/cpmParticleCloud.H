@@ -57,6 +57,7 @@ private:
     double initialParticles_, lostParticles_;
     label outsideMesh_, couplingSteps_;
     std::chrono::steady_clock::time_point wallStart_;
+    double pushSeconds_, particleSeconds_, mapSeconds_;   // where the coupling step's time goes
     scalar simStart_;
 
     void pushToParticles(const volVectorField& U, const volScalarField& p, const volScalarField& voidfraction);
