@@ -4,15 +4,6 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/OpenFOAM.cmake)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
-# cpmCouplingCheck: opens the case's mesh and an in-process LIGGGHTS on the
-# solver's communicator, runs the case's particle script, prints what it found.
-add_executable(cpmCouplingCheck applications/cpmCouplingCheck/cpmCouplingCheck.C)
-set_source_files_properties(applications/cpmCouplingCheck/cpmCouplingCheck.C PROPERTIES LANGUAGE CXX)
-target_link_libraries(cpmCouplingCheck PRIVATE OpenFOAM::finiteVolume liggghts::liggghts MPI::MPI_CXX)
-target_compile_options(cpmCouplingCheck PRIVATE -Wno-register)
-set_target_properties(cpmCouplingCheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin"
-                      BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")
-
 # libcpmCoupling: the particle cloud and the model families (CFDEM's shape).
 file(GLOB_RECURSE CPM_COUPLING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cpmCoupling/*.C")
 file(GLOB_RECURSE _coupling_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cpmCoupling/*.H")
@@ -39,3 +30,13 @@ target_link_libraries(cpmFoam PRIVATE cpmCoupling)
 target_compile_options(cpmFoam PRIVATE -Wno-register)
 set_target_properties(cpmFoam PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin"
                       BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")
+
+# cpmCouplingCheck: opens the case's mesh and an in-process LIGGGHTS on the
+# solver's communicator, runs the case's particle script, prints what it found.
+add_executable(cpmCouplingCheck applications/cpmCouplingCheck/cpmCouplingCheck.C)
+set_source_files_properties(applications/cpmCouplingCheck/cpmCouplingCheck.C PROPERTIES LANGUAGE CXX)
+target_link_libraries(cpmCouplingCheck PRIVATE cpmCoupling)
+target_compile_options(cpmCouplingCheck PRIVATE -Wno-register)
+set_target_properties(cpmCouplingCheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin"
+                      BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")
+

@@ -141,6 +141,13 @@ if(TARGET cpmCouplingCheck)
               --expect "cpmCouplingCheck: mesh cells 128, particles 100, ranks ${np}" --expect "End"
               -- $<TARGET_FILE:cpmCouplingCheck> ${_par})
     set_tests_properties(openfoam_coupling_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
+    # the fast uniform-grid locate agrees with OpenFOAM's findCell
+    add_test(NAME openfoam_locate_check_np${np}
+      COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/openfoam_locate_check_np${np}
+              --copy ${SMOKE_CASE}/CFD --cwd CFD ${_pre}
+              --expect " 0 differ" --expect "End"
+              -- $<TARGET_FILE:cpmCouplingCheck> -checkLocate 5000 ${_par})
+    set_tests_properties(openfoam_locate_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
   endforeach()
 endif()
 

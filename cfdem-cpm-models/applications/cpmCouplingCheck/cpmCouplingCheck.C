@@ -12,6 +12,10 @@
 #include <mpi.h>
 
 #include "fvCFD.H"
+#include "Random.H"
+
+#include "cpmMeshGrid.H"
+#include "locateModel.H"
 
 // LIGGGHTS (LAMMPS) library interface
 #include "lammps.h"
@@ -24,6 +28,13 @@ int main(int argc, char *argv[])
     (
         "Read the mesh, run the LIGGGHTS script in-process and report "
         "the numbers of cells and particles"
+    );
+    argList::addOption
+    (
+        "checkLocate",
+        "N",
+        "compare the uniformGrid locate model with OpenFOAM's findCell "
+        "(engineSearch) on N random points per rank, then stop"
     );
     argList::addOption
     (
@@ -46,6 +57,84 @@ int main(int argc, char *argv[])
 
     #include "createTime.H"
     #include "createMesh.H"
+
+    if (args.found("checkLocate"))
+    {
+        // Random points in (and slightly beyond) the mesh's bounding box
+        const cpmMeshGrid grid(mesh);
+        const label n = args.get<label>("checkLocate");
+        const boundBox& bb = mesh.bounds();
+        Random rnd(1234567 + Pstream::myProcNo());
+        List<point> points(n);
+        for (point& p : points)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                p[d] = bb.min()[d] + (1.1*rnd.sample01<scalar>() - 0.05)*(bb.max()[d] - bb.min()[d]);
+            }
+        }
+        // a quarter exactly on cell faces and corners, where a locate is most fragile
+        for (label i = 0; i < n/4; ++i)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                const int cells = grid.grid().cells(d);
+                points[i][d] = bb.min()[d] + (bb.max()[d] - bb.min()[d])*(rnd.position<label>(0, cells))/cells;
+            }
+        }
+        dictionary uniform, search;
+        uniform.add("locateModel", word("uniformGrid"));
+        search.add("locateModel", word("engineSearch"));
+        labelList a, b;
+        locateModel::New(uniform, mesh, grid)->locate(points, a);
+        locateModel::New(search, mesh, grid)->locate(points, b);
+        label differ = 0, onFaces = 0, inside = 0;
+        forAll(points, i)
+        {
+            if (a[i] >= 0) ++inside;
+            if (a[i] == b[i]) continue;
+            // On a shared face both neighbours are right: accept a cell of
+            // which the point is on the boundary.
+            bool onFace = false;
+            if (a[i] >= 0 && b[i] >= 0)
+            {
+                const cpm::Vec3 ca = grid.grid().cellCentre(a[i]), cb = grid.grid().cellCentre(b[i]);
+                onFace = true;
+                for (direction d = 0; d < 3; ++d)
+                {
+                    const scalar h = 0.5*grid.grid().spacing(d) + 1e-9;
+                    onFace = onFace && mag(points[i][d] - ca[d]) <= h && mag(points[i][d] - cb[d]) <= h;
+                }
+            }
+            // On the outer boundary one may say inside and the other outside.
+            if (a[i] < 0 || b[i] < 0)
+            {
+                for (direction d = 0; d < 3; ++d)
+                {
+                    const scalar tol = 1e-9*(bb.max()[d] - bb.min()[d]);
+                    onFace = onFace || mag(points[i][d] - bb.min()[d]) <= tol || mag(points[i][d] - bb.max()[d]) <= tol;
+                }
+            }
+            if (!onFace && differ < 5)
+            {
+                Pout<< "  point " << points[i] << ": uniformGrid " << a[i] << ", engineSearch " << b[i] << endl;
+            }
+            onFace ? ++onFaces : ++differ;
+        }
+        reduce(differ, sumOp<label>());
+        reduce(onFaces, sumOp<label>());
+        reduce(inside, sumOp<label>());
+        Info<< "cpmCouplingCheck: locate uniformGrid vs engineSearch on " << returnReduce(n, sumOp<label>())
+            << " points (" << inside << " inside): " << differ << " differ, " << onFaces
+            << " on a face shared by the two cells found" << endl;
+        if (differ)
+        {
+            FatalErrorInFunction << "uniformGrid and engineSearch disagree" << exit(FatalError);
+        }
+        if (ownMpi) MPI_Finalize();
+        Info<< "End" << endl;
+        return 0;
+    }
 
     const fileName script =
         args.lookupOrDefault<fileName>("liggghts", "../DEM/in.liggghts");
