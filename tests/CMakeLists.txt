@@ -61,7 +61,7 @@ add_test(NAME liggghts_fix_cpm_mpi_statistics
   COMMAND bash -c "bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi-agreement.sh ${LIGGGHTS_EXE} ${INPUTS}/in.mpi_bed \
                    ${TEST_WORK}/mpi_statistics 1000 0 -- thermo np1/log.liggghts np2/log.liggghts --column zcm --from 500 --rtol 2e-3 \
                    && cd ${TEST_WORK}/mpi_statistics && python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py \
-                   thermo np1/log.liggghts np2/log.liggghts --column cpm[2] --from 500 --rtol 0.25")
+                   thermo np1/log.liggghts np2/log.liggghts --column cpm[2] --from 500 --rtol 0.25 --sigmas 3")
 set_tests_properties(liggghts_fix_cpm_mpi_cell_sums liggghts_fix_cpm_mpi_statistics PROPERTIES
   LABELS integration PROCESSORS 2 TIMEOUT 300)
 

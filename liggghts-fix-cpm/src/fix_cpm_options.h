@@ -14,7 +14,10 @@
 
 namespace cfdcpm {
 
-// Hard-sphere wall parameters, spec section 9, Table 3 defaults.
+// Hard-sphere wall parameters, spec section 9, Table 3 defaults. The same
+// fields as cpm::WallParameters, but this header is seen (through fix_cpm.h
+// and style_fix.h) by LIGGGHTS' own sources, compiled as C++11, so it cannot
+// include cpm-core's C++17 headers; fix_cpm_stepper_options.cpp copies them.
 struct WallOptions {
   double restitution = 0.97;            // e_w
   double friction = 0.35;               // mu_w

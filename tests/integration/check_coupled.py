@@ -18,8 +18,9 @@
       the time-step continuity errors (sum local) stay below the bound.
 """
 import argparse
-import math
 import sys
+
+from cpm_logs import thermo_column
 
 G = 9.81
 
@@ -104,27 +105,6 @@ def terminal_velocity(d, rho_p, rho, mu):
         else:
             lo = mid
     return 0.5 * (lo + hi)
-
-
-def thermo_column(path, name, first_step):
-    values, header = [], None
-    with open(path) as f:
-        for line in f:
-            w = line.split()
-            if w and w[0] == "Step":
-                header = w
-                continue
-            if header is None or len(w) != len(header):
-                continue
-            try:
-                row = dict(zip(header, map(float, w)))
-            except ValueError:
-                continue
-            if row["Step"] >= first_step:
-                values.append(row[name])
-    if not values:
-        fail(f"no thermo column {name} rows with step >= {first_step} in {path}")
-    return values
 
 
 def terminal(args):

@@ -18,30 +18,7 @@ Only the standard library is used.
 import argparse
 import sys
 
-
-def thermo_rows(path):
-    """List of dicts, one per thermo row (all runs in the log)."""
-    rows, header = [], None
-    with open(path) as f:
-        for line in f:
-            words = line.split()
-            if words and words[0] == "Step":
-                header = words
-                continue
-            if header is None:
-                continue
-            if words and words[0] == "Loop":
-                header = None
-                continue
-            if len(words) != len(header):
-                continue
-            try:
-                rows.append(dict(zip(header, (float(w) for w in words))))
-            except ValueError:
-                continue
-    if not rows:
-        sys.exit(f"check_cpm_run.py: no thermo rows in {path}")
-    return rows
+from cpm_logs import read_vtk, thermo_rows
 
 
 def column(rows, name):
@@ -68,25 +45,6 @@ def freefall(args):
     if not args.report_only and worst > args.rtol:
         fail(f"{worst:.3e} > {args.rtol:g}")
     print("check_cpm_run.py: OK")
-
-
-def read_vtk(path):
-    dims, fields, name, values = None, {}, None, None
-    with open(path) as f:
-        for line in f:
-            w = line.split()
-            if not w:
-                continue
-            if w[0] == "DIMENSIONS":
-                dims = [int(x) - 1 for x in w[1:4]]
-            elif w[0] in ("SCALARS", "VECTORS"):
-                name, values = w[1], []
-                fields[name] = values
-            elif w[0] == "LOOKUP_TABLE":
-                continue
-            elif values is not None:
-                values.extend(float(x) for x in w)
-    return dims, fields
 
 
 def interior_mean_eps(path, dense=0.3):

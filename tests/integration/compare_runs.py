@@ -5,37 +5,20 @@
       every cell value of every field in two fix cpm cell files agrees to
       rtol, relative to the field's largest magnitude (so cells near zero
       are judged against the field's scale, not their own).
-  compare_runs.py thermo LOG_A LOG_B --column NAME [--from STEP] [--rtol R]
+  compare_runs.py thermo LOG_A LOG_B --column NAME [--from STEP] [--rtol R] [--sigmas K]
       the time average of a thermo column over steps >= STEP agrees to R
-      (relative), for statistics that only agree within sampling noise.
+      (relative), or within K standard errors of the difference (from block
+      means), for statistics that only agree within sampling noise.
 Only the standard library is used.
 """
 import argparse
 import sys
 
-
-def read_vtk_fields(path):
-    """{name: [values]} of the CELL_DATA scalars and vectors of a legacy file."""
-    fields, name, values = {}, None, None
-    with open(path) as f:
-        for line in f:
-            words = line.split()
-            if not words:
-                continue
-            if words[0] in ("SCALARS", "VECTORS"):
-                name, values = words[1], []
-                fields[name] = values
-            elif words[0] == "LOOKUP_TABLE":
-                continue
-            elif values is not None:
-                values.extend(float(w) for w in words)
-    if not fields:
-        sys.exit(f"compare_runs.py: no cell fields in {path}")
-    return fields
+from cpm_logs import read_vtk, thermo_column
 
 
 def compare_vtk(a, b, rtol):
-    fa, fb = read_vtk_fields(a), read_vtk_fields(b)
+    fa, fb = read_vtk(a)[1], read_vtk(b)[1]
     if sorted(fa) != sorted(fb):
         sys.exit(f"compare_runs.py: different fields: {sorted(fa)} vs {sorted(fb)}")
     worst_all = 0.0
@@ -52,39 +35,33 @@ def compare_vtk(a, b, rtol):
     print(f"compare_runs.py: OK, largest relative difference {worst_all:.3e} <= {rtol:g}")
 
 
-def read_thermo_column(path, column, first_step):
-    values, header = [], None
-    with open(path) as f:
-        for line in f:
-            words = line.split()
-            if words and words[0] == "Step":
-                header = words
-                continue
-            if header is None or len(words) != len(header):
-                if words and words[0] == "Loop":
-                    header = None
-                continue
-            try:
-                row = [float(w) for w in words]
-            except ValueError:
-                continue
-            if column not in header:
-                sys.exit(f"compare_runs.py: no column {column} in {path} (columns: {' '.join(header)})")
-            if row[0] >= first_step:
-                values.append(row[header.index(column)])
-    if not values:
-        sys.exit(f"compare_runs.py: no thermo rows with step >= {first_step} in {path}")
-    return values
+def block_standard_error(values, blocks=5):
+    """Standard error of the mean from the means of consecutive blocks
+    (rows of a time series are correlated, so single rows are not)."""
+    size = len(values) // blocks
+    if size < 1:
+        return float("inf")
+    means = [sum(values[b * size:(b + 1) * size]) / size for b in range(blocks)]
+    m = sum(means) / blocks
+    return (sum((x - m) ** 2 for x in means) / (blocks - 1) / blocks) ** 0.5
 
 
-def compare_thermo(a, b, column, first_step, rtol):
-    va, vb = read_thermo_column(a, column, first_step), read_thermo_column(b, column, first_step)
+def compare_thermo(a, b, column, first_step, rtol, sigmas):
+    va, vb = thermo_column(a, column, first_step), thermo_column(b, column, first_step)
     ma, mb = sum(va) / len(va), sum(vb) / len(vb)
     rel = abs(ma - mb) / max(abs(ma), abs(mb), 1e-300)
     print(f"{column}: mean {ma:.6g} ({len(va)} rows) vs {mb:.6g} ({len(vb)} rows): relative difference {rel:.3e}")
-    if rel > rtol:
-        sys.exit(f"compare_runs.py: FAILED: {rel:.3e} > {rtol:g}")
-    print("compare_runs.py: OK")
+    if rel <= rtol:
+        print("compare_runs.py: OK")
+        return
+    if sigmas > 0:
+        se = (block_standard_error(va) ** 2 + block_standard_error(vb) ** 2) ** 0.5
+        print(f"  difference {abs(ma - mb):.3e} = {abs(ma - mb) / se:.2f} standard errors (block means); "
+              f"allowed {sigmas:g}")
+        if abs(ma - mb) <= sigmas * se:
+            print("compare_runs.py: OK (within sampling noise)")
+            return
+    sys.exit(f"compare_runs.py: FAILED: {rel:.3e} > {rtol:g}" + (f" and more than {sigmas:g} standard errors" if sigmas > 0 else ""))
 
 
 def main():
@@ -95,13 +72,15 @@ def main():
     p.add_argument("--rtol", type=float, default=1e-10)
     p.add_argument("--column")
     p.add_argument("--from", dest="first_step", type=float, default=0)
+    p.add_argument("--sigmas", type=float, default=0,
+                   help="thermo: also pass when the means differ by at most this many standard errors")
     args = p.parse_args()
     if args.mode == "vtk":
         compare_vtk(args.a, args.b, args.rtol)
     else:
         if not args.column:
             p.error("thermo needs --column")
-        compare_thermo(args.a, args.b, args.column, args.first_step, args.rtol)
+        compare_thermo(args.a, args.b, args.column, args.first_step, args.rtol, args.sigmas)
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
 #include "dataExchangeModel.H"
+#include "cpmModelSelector.H"
 
 namespace Foam
 {
@@ -12,17 +13,5 @@ Foam::autoPtr<Foam::dataExchangeModel> Foam::dataExchangeModel::New
     const fileName& casePath
 )
 {
-    const word name
-    (
-        couplingDict.lookupOrDefault<word>("dataExchangeModel", "liggghtsInProcess")
-    );
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            couplingDict, "dataExchangeModel", name, *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-    return cstrIter()(couplingDict, casePath);
+    return selectModelConstructor<dataExchangeModel>(couplingDict, "dataExchangeModel", "liggghtsInProcess")(couplingDict, casePath);
 }

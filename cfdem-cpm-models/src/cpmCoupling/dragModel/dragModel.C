@@ -5,6 +5,7 @@
     themselves (and their tests) are in cpm-core/src/drag.cpp.
 \*---------------------------------------------------------------------------*/
 #include "dragModel.H"
+#include "cpmModelSelector.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -32,17 +33,7 @@ Foam::dragModel::dragModel
 
 Foam::autoPtr<Foam::dragModel> Foam::dragModel::New(const dictionary& couplingDict)
 {
-    const word name(couplingDict.lookupOrDefault<word>("dragModel", "GidaspowDrag"));
-    Info<< "Selecting dragModel " << name << endl;
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            couplingDict, "dragModel", name, *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-    return cstrIter()(couplingDict);
+    return selectModelConstructor<dragModel>(couplingDict, "dragModel", "GidaspowDrag")(couplingDict);
 }
 
 

@@ -1,4 +1,5 @@
 #include "locateModel.H"
+#include "cpmModelSelector.H"
 
 namespace Foam
 {
@@ -13,14 +14,5 @@ Foam::autoPtr<Foam::locateModel> Foam::locateModel::New
     const cpmMeshGrid& grid
 )
 {
-    const word name(couplingDict.lookupOrDefault<word>("locateModel", "uniformGrid"));
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            couplingDict, "locateModel", name, *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-    return cstrIter()(couplingDict, mesh, grid);
+    return selectModelConstructor<locateModel>(couplingDict, "locateModel", "uniformGrid")(couplingDict, mesh, grid);
 }

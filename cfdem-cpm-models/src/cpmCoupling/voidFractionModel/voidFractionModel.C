@@ -1,4 +1,5 @@
 #include "voidFractionModel.H"
+#include "cpmModelSelector.H"
 
 namespace Foam
 {
@@ -12,15 +13,5 @@ Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
     const cpm::Grid& grid
 )
 {
-    const word name(couplingDict.lookupOrDefault<word>("voidFractionModel", "trilinear"));
-    Info<< "Selecting voidFractionModel " << name << endl;
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInLookup
-        (
-            couplingDict, "voidFractionModel", name, *dictionaryConstructorTablePtr_
-        ) << exit(FatalIOError);
-    }
-    return cstrIter()(couplingDict, grid);
+    return selectModelConstructor<voidFractionModel>(couplingDict, "voidFractionModel", "trilinear")(couplingDict, grid);
 }
