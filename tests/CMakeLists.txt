@@ -179,6 +179,10 @@ if(TARGET cpmFoam)
       "${CHECK_COUPLED} terminal log.liggghts --d 1e-4 --rho-p 2500 --rtol 0.02")
   endforeach()
 
+  # (4) a particle leaving through the open top is counted and reported; the run goes on
+  coupled_test(coupled_particle_leaves 1 settling "mode=dem script=../DEM/in.liggghts_leaving endTime=0.1"
+    "grep -q 'particles 0 (lost 1, outside the mesh 0)' log.cpmFoam && grep -q '^End' log.cpmFoam")
+
   # (2) fixed packed bed: pressure drop vs Ergun at three flow rates
   set(_ergun "--d 1.14e-3 --eps-s 0.397177 --L 0.1 --rtol 0.05")
   foreach(U 0.02 0.05 0.1)

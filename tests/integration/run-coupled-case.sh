@@ -18,7 +18,11 @@ cd "$work/CFD"
 for kv in "$@"; do
   key=${kv%%=*}; value=${kv#*=}
   case "$key" in
-    script) sed -i "s|liggghtsScript .*|liggghtsScript  \"$value\";|" constant/couplingProperties ;;
+    script) if grep -q "liggghtsScript" constant/couplingProperties; then
+              sed -i "s|liggghtsScript .*|liggghtsScript  \"$value\";|" constant/couplingProperties
+            else
+              echo "liggghtsInProcessProps { liggghtsScript \"$value\"; }" >> constant/couplingProperties
+            fi ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
     mode) sed -i "s|^particleMode .*|particleMode        $value;|" constant/couplingProperties ;;
     modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;
