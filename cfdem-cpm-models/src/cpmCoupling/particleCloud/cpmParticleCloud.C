@@ -234,7 +234,13 @@ void Foam::cpmParticleCloud::evolve
     pushSeconds_ += seconds(t0, t1);
     particleSeconds_ += seconds(t1, t2);
     mapSeconds_ += seconds(t2, t3);
-    lostParticles_ = initialParticles_ - exchange_->totalParticles();
+    const double lost = initialParticles_ - exchange_->totalParticles();
+    if (lost != lostParticles_)
+    {
+        Info<< "cpmFoam: " << lost - lostParticles_ << " particle(s) left the LIGGGHTS box at t = "
+            << mesh_.time().timeName() << " s (" << lost << " lost in all)" << endl;
+    }
+    lostParticles_ = lost;
     ++couplingSteps_;
 }
 
