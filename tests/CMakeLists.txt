@@ -183,6 +183,30 @@ if(TARGET cpmFoam)
   coupled_test(coupled_particle_leaves 1 settling "mode=dem script=../DEM/in.liggghts_leaving endTime=0.1"
     "grep -q 'particles 0 (lost 1, outside the mesh 0)' log.cpmFoam && grep -q '^End' log.cpmFoam")
 
+  # bad input: cpmFoam stops with a message that names the problem
+  function(coupled_error_test name params expected)
+    set(_work ${TEST_WORK}/coupled_error_${name})
+    add_test(NAME coupled_error_${name}
+      COMMAND bash -c "if ${_run_case} ${TEST_CASES}/settling ${_work} 1 endTime=0.002 ${params}; then \
+                         echo 'cpmFoam was expected to fail'; exit 1; fi; \
+                       grep -F -- \"${expected}\" ${_work}/CFD/log.cpmFoam \
+                       || { echo 'missing message: ${expected}'; tail -n 30 ${_work}/CFD/log.cpmFoam; exit 1; }")
+    set_tests_properties(coupled_error_${name} PROPERTIES LABELS "integration;errors" TIMEOUT 120)
+  endfunction()
+  coupled_error_test(grid_not_mesh "edit=DEM/in.liggghts_cpm:s/cells\\ 4\\ 4\\ 40/cells\\ 4\\ 4\\ 20/"
+    "the grid of fix cpm (4 x 4 x 20 cells")
+  coupled_error_test(unknown_drag "edit=CFD/constant/couplingProperties:s/GidaspowDrag/StokesDrag/"
+    "Unknown dragModel type StokesDrag")
+  coupled_error_test(unknown_void_fraction "edit=CFD/constant/couplingProperties:s/trilinear/bilinear/"
+    "Unknown voidFractionModel type bilinear")
+  coupled_error_test(bad_model_type "modelType=C" "modelType C is not valid: use A or B")
+  coupled_error_test(bad_particle_mode "mode=sph" "particleMode sph is not valid: use cpm or dem")
+  coupled_error_test(missing_script "script=../DEM/in.missing" "in.missing\\\" not found")
+  coupled_error_test(non_uniform_mesh "edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/"
+    "the CPM coupling needs a uniform Cartesian mesh")
+  coupled_error_test(dem_time_step "mode=dem edit=DEM/in.liggghts_dem:s/timestep\\ .*/timestep\\ 0.00003/"
+    "is not a whole multiple of the LIGGGHTS time step")
+
   # (2) fixed packed bed: pressure drop vs Ergun at three flow rates
   set(_ergun "--d 1.14e-3 --eps-s 0.397177 --L 0.1 --rtol 0.05")
   foreach(U 0.02 0.05 0.1)

@@ -41,6 +41,10 @@ class FixCPM : public Fix {
   double memory_usage();
 
   const cfdcpm::FixCpmOptions &options() const { return options_; }
+  // Grid bounds in use (the box, or the 'bounds' keyword), for the CFD
+  // coupling's check that the CPM grid is the CFD mesh.
+  const double *gridLo() const { return gridLo_; }
+  const double *gridHi() const { return gridHi_; }
 
  private:
   cfdcpm::FixCpmOptions options_;

@@ -4,7 +4,8 @@
 # KEY=VALUE pairs are written into CFD/constant/caseParameters (e.g.
 # inletVelocity=0.1); the special key script=FILE selects the LIGGGHTS script
 # (liggghtsScript in couplingProperties), mode=cpm|dem the particle mode,
-# modelType=A|B the model and endTime=T the end time.
+# modelType=A|B the model, endTime=T the end time, and edit=FILE:SED applies
+# `sed -i SED FILE` (FILE relative to the case folder), for bad-input tests.
 # NP > 1 decomposes the mesh (decomposeParDict's numberOfSubdomains is set
 # to NP) and runs mpirun -np NP cpmFoam -parallel. Logs stay in WORKDIR/CFD.
 set -euo pipefail
@@ -23,6 +24,7 @@ for kv in "$@"; do
             else
               echo "liggghtsInProcessProps { liggghtsScript \"$value\"; }" >> constant/couplingProperties
             fi ;;
+    edit) ( cd .. && sed -i "${value#*:}" "${value%%:*}" ) ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
     mode) sed -i "s|^particleMode .*|particleMode        $value;|" constant/couplingProperties ;;
     modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;

@@ -23,6 +23,8 @@
 #include "autoPtr.H"
 #include "cpm/views.hpp"
 
+#include <array>
+
 namespace Foam
 {
 
@@ -65,6 +67,9 @@ public:
 
     //- Global number of particles
     virtual double totalParticles() const = 0;
+
+    //- The grid of the script's fix cpm (false: the script has none, DEM)
+    virtual bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const = 0;
 };
 
 } // End namespace Foam

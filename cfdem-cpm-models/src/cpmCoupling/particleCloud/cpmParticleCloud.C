@@ -67,10 +67,37 @@ Foam::cpmParticleCloud::cpmParticleCloud
             << "the fluid time step " << dtFluid << " s is not a whole multiple of the"
             << " LIGGGHTS time step " << dtParticle << " s" << exit(FatalError);
     }
+    checkCpmGridIsMesh();
     initialParticles_ = exchange_->totalParticles();
     Info<< "cpmParticleCloud: modelType " << type << ", " << initialParticles_ << " particles, grid "
         << grid_.grid().cells(0) << " x " << grid_.grid().cells(1) << " x " << grid_.grid().cells(2)
         << ", " << particleSteps_ << " particle step(s) of " << dtParticle << " s per fluid step" << endl;
+}
+
+
+// fix cpm and the gas must map eps_s on the same grid.
+void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
+{
+    std::array<int, 3> cells;
+    std::array<double, 3> lo, hi;
+    if (!exchange_->cpmGrid(cells, lo, hi)) return;   // DEM script: no fix cpm
+    const cpm::Grid& g = grid_.grid();
+    bool same = true;
+    for (int d = 0; d < 3; ++d)
+    {
+        const double tol = 1e-6*(g.hi(d) - g.lo(d));
+        same = same && cells[d] == g.cells(d) && std::abs(lo[d] - g.lo(d)) <= tol && std::abs(hi[d] - g.hi(d)) <= tol;
+    }
+    if (!same)
+    {
+        FatalErrorInFunction
+            << "the grid of fix cpm (" << cells[0] << " x " << cells[1] << " x " << cells[2] << " cells over ["
+            << lo[0] << ", " << hi[0] << "] x [" << lo[1] << ", " << hi[1] << "] x [" << lo[2] << ", " << hi[2]
+            << "]) is not the CFD mesh (" << g.cells(0) << " x " << g.cells(1) << " x " << g.cells(2)
+            << " cells over [" << g.lo(0) << ", " << g.hi(0) << "] x [" << g.lo(1) << ", " << g.hi(1) << "] x ["
+            << g.lo(2) << ", " << g.hi(2) << "]): set 'cells' and the box (or 'bounds') of fix cpm to the mesh's"
+            << exit(FatalError);
+    }
 }
 
 

@@ -60,6 +60,7 @@ private:
     double pushSeconds_, particleSeconds_, mapSeconds_;   // where the coupling step's time goes
     scalar simStart_;
 
+    void checkCpmGridIsMesh() const;
     void pushToParticles(const volVectorField& U, const volScalarField& p, const volScalarField& voidfraction);
     void mapToGrid
     (

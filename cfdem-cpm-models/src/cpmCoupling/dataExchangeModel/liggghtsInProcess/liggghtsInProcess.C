@@ -19,6 +19,7 @@
 #include "modify.h"
 #include "update.h"
 #include "fix.h"
+#include "fix_cpm.h"
 
 namespace Foam
 {
@@ -106,6 +107,24 @@ public:
     }
 
     double totalParticles() const override { return double(lmp_->atom->natoms); }
+
+    bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const override
+    {
+        LAMMPS_NS::Modify* modify = lmp_->modify;
+        for (int f = 0; f < modify->nfix; ++f)
+        {
+            const auto* cpmFix = dynamic_cast<const LAMMPS_NS::FixCPM*>(modify->fix[f]);
+            if (!cpmFix) continue;
+            for (int d = 0; d < 3; ++d)
+            {
+                cells[d] = cpmFix->options().cells[d];
+                lo[d] = cpmFix->gridLo()[d];
+                hi[d] = cpmFix->gridHi()[d];
+            }
+            return true;
+        }
+        return false;
+    }
 };
 
 defineTypeNameAndDebug(liggghtsInProcess, 0);
