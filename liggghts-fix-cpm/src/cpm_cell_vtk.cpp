@@ -16,6 +16,13 @@ void writeScalars(std::FILE* out, const char* name, const std::vector<double>& v
   for (double v : values) std::fprintf(out, "%.17g\n", v);
 }
 
+// A FIELD array: every reader reads all of them (only the first SCALARS and
+// VECTORS of a legacy file are read unless a reader asks for all).
+void writeFieldArray(std::FILE* out, const char* name, const std::vector<double>& values) {
+  std::fprintf(out, "%s 1 %zu double\n", name, values.size());
+  for (double v : values) std::fprintf(out, "%.17g\n", v);
+}
+
 void writeVectors(std::FILE* out, const char* name, const std::vector<double>& values) {
   std::fprintf(out, "VECTORS %s double\n", name);
   for (std::size_t i = 0; i + 2 < values.size(); i += 3)
@@ -36,10 +43,11 @@ void writeCellFieldsVtk(const std::string& path, const cpm::Grid& grid, const cp
   std::fprintf(out, "CELL_DATA %zu\n", grid.numCells());   // cell order i + nx (j + ny k), as VTK's
   writeScalars(out, "eps_s", cells.epsS);
   writeVectors(out, "U_s", cells.solidsVelocity);
-  writeScalars(out, "p_s", cells.pressure);
-  writeScalars(out, "Theta", cells.theta);
-  writeScalars(out, "strain_rate", cells.strainRate);
-  writeScalars(out, "particles", cells.count);
+  std::fprintf(out, "FIELD cpmCellFields 4\n");
+  writeFieldArray(out, "p_s", cells.pressure);
+  writeFieldArray(out, "Theta", cells.theta);
+  writeFieldArray(out, "strain_rate", cells.strainRate);
+  writeFieldArray(out, "particles", cells.count);
   const bool ok = std::ferror(out) == 0;
   if (std::fclose(out) != 0 || !ok) throw std::runtime_error("writing '" + tmp + "' failed (disk full?)");
   if (std::rename(tmp.c_str(), path.c_str()) != 0)

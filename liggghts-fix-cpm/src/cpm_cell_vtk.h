@@ -1,8 +1,9 @@
 /* ----------------------------------------------------------------------
    CFD-CPM: per-cell CPM fields as a legacy VTK file (ParaView, VisIt).
 
-   STRUCTURED_POINTS with CELL_DATA: eps_s, U_s, p_s, Theta, |S| (spec
-   sections 4-6) and the particle count per cell. ASCII with 17 significant
+   STRUCTURED_POINTS with CELL_DATA: eps_s (SCALARS), U_s (VECTORS), and
+   p_s, Theta, |S| (spec sections 4-6) and the particle count per cell as
+   FIELD arrays, which every VTK reader loads. ASCII with 17 significant
    digits, so files of different runs compare to round-off. The file is
    written to PATH.tmp and renamed, so a crash never leaves a half file.
 ------------------------------------------------------------------------- */

@@ -39,6 +39,14 @@ def thermo_column(path, name, first_step=float("-inf")):
     return [r[name] for r in rows]
 
 
+def _is_number(word):
+    try:
+        float(word)
+        return True
+    except ValueError:
+        return False
+
+
 def read_vtk(path):
     """(cells per axis, {field name: flat list of values}) of a cell file."""
     dims, fields, values = None, {}, None
@@ -52,8 +60,11 @@ def read_vtk(path):
             elif w[0] in ("SCALARS", "VECTORS"):
                 values = []
                 fields[w[1]] = values
-            elif w[0] == "LOOKUP_TABLE":
+            elif w[0] in ("LOOKUP_TABLE", "FIELD", "CELL_DATA"):
                 continue
+            elif len(w) == 4 and w[3] == "double" and not _is_number(w[0]):   # FIELD array header
+                values = []
+                fields[w[0]] = values
             elif values is not None:
                 values.extend(float(x) for x in w)
     if not fields:

@@ -6,6 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkStructuredPoints.h>
+#include <vtkStructuredPointsReader.h>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -104,13 +110,34 @@ TEST(CellVtk, WritesEveryFieldInVtkCellOrder) {
   EXPECT_NE(text.find("DIMENSIONS 3 2 4"), std::string::npos);
   EXPECT_NE(text.find("SPACING 0.5 2 1"), std::string::npos);
   EXPECT_NE(text.find("CELL_DATA 6"), std::string::npos);
-  for (const char* name : {"SCALARS eps_s", "VECTORS U_s", "SCALARS p_s", "SCALARS Theta", "SCALARS strain_rate",
-                           "SCALARS particles"})
+  for (const char* name : {"SCALARS eps_s", "VECTORS U_s", "FIELD cpmCellFields 4", "p_s 1 6 double", "Theta 1 6 double",
+                           "strain_rate 1 6 double", "particles 1 6 double"})
     EXPECT_NE(text.find(name), std::string::npos) << name;
   // 17 significant digits: 1/3 survives the round trip exactly
   EXPECT_NE(text.find("0.33333333333333331"), std::string::npos);
   EXPECT_NE(text.find("5 5.25 5.5"), std::string::npos);   // U_s of cell 5
   EXPECT_FALSE(std::ifstream(path + ".tmp").good());        // renamed, no leftover
+
+  // VTK's own legacy reader (what ParaView uses) reads it back
+  vtkNew<vtkStructuredPointsReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkStructuredPoints* data = reader->GetOutput();
+  ASSERT_NE(data, nullptr);
+  EXPECT_EQ(data->GetNumberOfCells(), 6);
+  vtkDataArray* eps = data->GetCellData()->GetArray("eps_s");
+  vtkDataArray* us = data->GetCellData()->GetArray("U_s");
+  ASSERT_NE(eps, nullptr);
+  ASSERT_NE(us, nullptr);
+  for (const char* name : {"p_s", "Theta", "strain_rate", "particles"})
+    EXPECT_NE(data->GetCellData()->GetArray(name), nullptr) << name;
+  EXPECT_EQ(us->GetNumberOfComponents(), 3);
+  EXPECT_DOUBLE_EQ(eps->GetTuple1(4), 0.1 * 4 + 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(us->GetComponent(5, 2), 5.5);
+  double bounds[6];
+  data->GetBounds(bounds);
+  EXPECT_DOUBLE_EQ(bounds[1], 1.0);
+  EXPECT_DOUBLE_EQ(bounds[5], 3.0);
   std::remove(path.c_str());
 }
 
