@@ -197,9 +197,9 @@ if(TARGET cpmFoam)
   coupled_error_test(grid_not_mesh "edit=DEM/in.liggghts_cpm:s/cells\\ 4\\ 4\\ 40/cells\\ 4\\ 4\\ 20/"
     "the grid of fix cpm (4 x 4 x 20 cells")
   coupled_error_test(unknown_drag "edit=CFD/constant/couplingProperties:s/GidaspowDrag/StokesDrag/"
-    "Unknown dragModel type StokesDrag")
+    "6(BeetstraDrag DiFeliceDrag ErgunDrag GidaspowDrag KochHillDrag WenYuDrag)")
   coupled_error_test(unknown_void_fraction "edit=CFD/constant/couplingProperties:s/trilinear/bilinear/"
-    "Unknown voidFractionModel type bilinear")
+    "3(centre divided trilinear)")
   coupled_error_test(bad_model_type "modelType=C" "modelType C is not valid: use A or B")
   coupled_error_test(bad_particle_mode "mode=sph" "particleMode sph is not valid: use cpm or dem")
   coupled_error_test(missing_script "script=../DEM/in.missing" "in.missing\\\" not found")
