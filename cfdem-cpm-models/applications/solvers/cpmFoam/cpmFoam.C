@@ -107,6 +107,7 @@ int main(int argc, char *argv[])
             runTime.write();
             runTime.printExecutionTime(Info);
         }
+        cloud.log(runTime, true);   // the final numbers, whatever the interval
     }
 
     if (ownMpi) MPI_Finalize();

@@ -272,9 +272,9 @@ void Foam::cpmParticleCloud::evolve
 }
 
 
-void Foam::cpmParticleCloud::log(const Time& runTime)
+void Foam::cpmParticleCloud::log(const Time& runTime, bool force)
 {
-    if (couplingSteps_ % logInterval_ != 0 && !runTime.writeTime()) return;
+    if (!force && couplingSteps_ % logInterval_ != 0 && !runTime.writeTime()) return;
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
     const double simulated = runTime.value() - simStart_;

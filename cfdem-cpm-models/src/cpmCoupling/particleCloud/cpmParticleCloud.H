@@ -86,8 +86,9 @@ public:
         volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
     );
 
-    //- Every logInterval coupling steps: time, speed, ETA, particle counts
-    void log(const Time& runTime);
+    //- Every logInterval coupling steps, at write times and when forced:
+    //  time, speed, ETA, particle counts, wall-time split
+    void log(const Time& runTime, bool force = false);
 };
 
 } // End namespace Foam
