@@ -21,10 +21,19 @@ public:
         int ncomp, double* cellSums
     ) const override
     {
+        // The cloud maps 8 values per particle: a fixed-width loop for it.
+        constexpr int cloudWidth = 8;
         for (std::size_t i = 0; i < x.size(); ++i)
         {
             const cpm::ParticleStencil s = cpm::computeStencil(grid_, x.at(i));
-            cpm::mapComponents(grid_, s, values + ncomp*i, ncomp, cellSums, ncomp);
+            if (ncomp == cloudWidth)
+            {
+                cpm::mapFixed<cloudWidth, cloudWidth>(grid_, s, values + ncomp*i, cellSums);
+            }
+            else
+            {
+                cpm::mapComponents(grid_, s, values + ncomp*i, ncomp, cellSums, ncomp);
+            }
         }
     }
 };
