@@ -20,6 +20,8 @@ TARBALL_SHA256=c18721d9a870c5170f03b91e4f1ffe13335c66ed1f0ff2c64ebd3be91c37867a
 
 log() { echo "[liggghts-prepare] $*" >&2; }
 die() { echo "[liggghts-prepare] ERROR: $*" >&2; exit 1; }
+# shellcheck source=lib-source-package.sh
+. "$(dirname "${BASH_SOURCE[0]}")/lib-source-package.sh"
 
 mkdir -p "$CACHE_DIR/downloads"
 exec 9>"$CACHE_DIR/.liggghts-prepare.lock"
@@ -31,14 +33,7 @@ if [ -n "$EXISTING_TREE" ]; then
                     ! -name 'style_*.h' ! -name 'version_liggghts.h' -print0 | sort -z | xargs -0 sha256sum | sha256sum | cut -c1-16)
   VERSION=local
 else
-  tarball="$CACHE_DIR/downloads/$TARBALL"
-  if [ ! -f "$tarball" ]; then
-    log "fetching $TARBALL with apt-get source --tar-only"
-    ( cd "$CACHE_DIR/downloads" && apt-get source --tar-only liggghts >&2 ) \
-      || die "apt-get source --tar-only liggghts failed: is there a deb-src entry? (scripts/setup-deps.sh adds one)"
-  fi
-  echo "$TARBALL_SHA256  $tarball" | sha256sum -c --status \
-    || die "checksum mismatch for $tarball (expected sha256 $TARBALL_SHA256); delete it to re-download"
+  tarball=$(fetch_orig_tarball liggghts "$TARBALL" "$TARBALL_SHA256" "$CACHE_DIR/downloads")
   pristine_hash=$TARBALL_SHA256
 fi
 

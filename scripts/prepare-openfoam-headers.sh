@@ -24,6 +24,8 @@ LIBS="OpenFOAM OSspecific/POSIX finiteVolume meshTools fileFormats surfMesh
 
 log() { echo "[openfoam-prepare] $*" >&2; }
 die() { echo "[openfoam-prepare] ERROR: $*" >&2; exit 1; }
+# shellcheck source=lib-source-package.sh
+. "$(dirname "${BASH_SOURCE[0]}")/lib-source-package.sh"
 
 mkdir -p "$CACHE_DIR/downloads"
 exec 9>"$CACHE_DIR/.openfoam-prepare.lock"
@@ -33,14 +35,7 @@ key=$(echo "$TARBALL_SHA256 $LIBS" | sha256sum | cut -c1-12)
 dest="$CACHE_DIR/openfoam-${VERSION}-headers-${key}"
 if [ -f "$dest/.prepared" ]; then echo "$dest"; exit 0; fi
 
-tarball="$CACHE_DIR/downloads/$TARBALL"
-if [ ! -f "$tarball" ]; then
-  log "fetching $TARBALL with apt-get source --tar-only"
-  ( cd "$CACHE_DIR/downloads" && apt-get source --tar-only openfoam >&2 ) \
-    || die "apt-get source --tar-only openfoam failed: is there a deb-src entry? (scripts/setup-deps.sh adds one)"
-fi
-echo "$TARBALL_SHA256  $tarball" | sha256sum -c --status \
-  || die "checksum mismatch for $tarball (expected sha256 $TARBALL_SHA256); delete it to re-download"
+tarball=$(fetch_orig_tarball openfoam "$TARBALL" "$TARBALL_SHA256" "$CACHE_DIR/downloads")
 
 log "extracting headers into $dest"
 tmp=$(mktemp -d "$CACHE_DIR/.openfoam-tmp.XXXXXX")
