@@ -230,6 +230,14 @@ if(TARGET cpmFoam)
   coupled_test(coupled_fluidized_bed_cpm_np2 2 fluidizedBed "mode=cpm" "${_fluidized_checks} \
      && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_fluidized_bed_cpm/CFD/postProcessing/pressureDrop.dat --from 0.3 --rtol 0.03"
     REQUIRES fluidized_np1)
+  # the same checks in both modes on a coarser bed (1,620 beads of 2 mm at
+  # about 2 U_mf), small enough for DEM's 20 substeps per fluid step
+  set(_coarse_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0169646 --area 4e-4 --from 0.3 --rtol 0.03 \
+     && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat && ${CHECK_COUPLED} continuity log.cpmFoam")
+  foreach(mode cpm dem)
+    coupled_test(coupled_fluidized_bed_coarse_${mode} 1 fluidizedBedCoarse "mode=${mode}" "${_coarse_checks}")
+  endforeach()
+
   # Model B on the same bed
   coupled_test(coupled_fluidized_bed_cpm_modelB 1 fluidizedBed "mode=cpm modelType=B" "${_fluidized_checks}")
 endif()
