@@ -47,10 +47,12 @@ void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double
 }
 
 void accumulateCellSums(const Grid& grid, const ParticleStencil* stencils, const ParticleArrays& p,
-                        ConstScalarView volume, double* sums) {
+                        ConstScalarView volume, double* sums, const std::uint32_t* order) {
   clearCellSums(sums, grid.numCells());
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::size_t i = order ? order[k] : k;
     accumulateParticle(grid, stencils[i], p.position.at(i), p.velocity.at(i), p.mass[i], volume[i], sums);
+  }
 }
 
 Mat3 regularisedInverse(const Mat3& g, double eigenvalueFloor, double maxCondition, int* rank) {

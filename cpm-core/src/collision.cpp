@@ -19,20 +19,13 @@ const std::vector<std::string>& minModNames() {
   return names;
 }
 
+// The enumerators are in the order of the name lists.
 MinModVariant minModFromName(const std::string& name) {
-  const std::string key = detail::lowercase(name);
-  if (key == "tvd") return MinModVariant::Tvd;
-  if (key == "openfoam") return MinModVariant::OpenFoam;
-  throw detail::unknownName("minmod", name, minModNames());
+  return static_cast<MinModVariant>(detail::nameIndex("minmod", name, minModNames()));
 }
 
 LimiterVariant limiterFromName(const std::string& name) {
-  const std::string key = detail::lowercase(name);
-  if (key == "absolute") return LimiterVariant::Absolute;
-  if (key == "relative") return LimiterVariant::Relative;
-  if (key == "projected") return LimiterVariant::Projected;
-  if (key == "approach") return LimiterVariant::Approach;
-  throw detail::unknownName("limiter", name, limiterNames());
+  return static_cast<LimiterVariant>(detail::nameIndex("limiter", name, limiterNames()));
 }
 
 void FaceVectorField::resize(const Grid& grid) {
@@ -117,22 +110,6 @@ LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity,
   return out;
 }
 
-namespace {
-
-// Face stress (9 values) between cells `inside` and `neighbour` (or the wall when neighbour < 0).
-inline const double* faceStress(const double* tau, std::ptrdiff_t inside, std::ptrdiff_t neighbour,
-                                WallFaceStress wall, double* scratch) {
-  if (neighbour < 0) {
-    if (wall == WallFaceStress::AdjacentCell) return tau + 9 * inside;
-    std::fill(scratch, scratch + 9, 0.0);
-    return scratch;
-  }
-  for (int k = 0; k < 9; ++k) scratch[k] = 0.5 * (tau[9 * inside + k] + tau[9 * neighbour + k]);   // linear, section 7b
-  return scratch;
-}
-
-}  // namespace
-
 std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells) {
   if (!(maxDiffusionNumber > 0.0)) return 0;
   double inverseSquares = 0.0;
@@ -153,23 +130,32 @@ std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNum
 
 void viscousCellForces(const Grid& grid, const double* tau, const double* epsS, WallFaceStress wall, double* force) {
   const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
-  const std::ptrdiff_t stride[3] = {1, n[0], std::ptrdiff_t(n[0]) * n[1]};
-  double lowScratch[9], highScratch[9];
-  for (std::size_t c = 0; c < grid.numCells(); ++c) {
-    Vec3 f = Vec3::Zero();
-    const auto ijk = grid.ijk(c);
-    const auto cell = static_cast<std::ptrdiff_t>(c);
-    for (int a = 0; a < 3; ++a) {
-      const std::ptrdiff_t below = ijk[a] > 0 ? cell - stride[a] : -1;
-      const std::ptrdiff_t above = ijk[a] < n[a] - 1 ? cell + stride[a] : -1;
-      const double* low = faceStress(tau, cell, below, wall, lowScratch);
-      const double* high = faceStress(tau, cell, above, wall, highScratch);
-      // eq. 28: tau_f . S_f with S_f = +A e_a on the high face, -A e_a on the low face
-      for (int b = 0; b < 3; ++b) f[b] += grid.faceArea(a) * (high[3 * b + a] - low[3 * b + a]);
-    }
-    if (!(epsS[c] > 0.0)) f.setZero();   // no particles to carry it [choice]
-    Eigen::Map<Vec3>(force + 3 * c) = f;
-  }
+  const std::size_t stride[3] = {1, std::size_t(n[0]), std::size_t(n[0]) * n[1]};
+  const double area[3] = {grid.faceArea(0), grid.faceArea(1), grid.faceArea(2)};
+  const bool adjacentWall = wall == WallFaceStress::AdjacentCell;
+  std::size_t c = 0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i, ++c) {
+        const int ijk[3] = {i, j, k};
+        const double* own = tau + 9 * c;
+        Vec3 f = Vec3::Zero();
+        for (int a = 0; a < 3; ++a) {
+          const double* below = ijk[a] > 0 ? own - 9 * stride[a] : nullptr;         // nullptr: wall face
+          const double* above = ijk[a] < n[a] - 1 ? own + 9 * stride[a] : nullptr;
+          for (int b = 0; b < 3; ++b) {
+            // face stress tau_f(b, a): linear between the two cells (section 7b), on a wall face
+            // the cell's own (AdjacentCell) or 0 (Zero)
+            const int ba = 3 * b + a;
+            const double high = above ? 0.5 * (own[ba] + above[ba]) : adjacentWall ? own[ba] : 0.0;
+            const double low = below ? 0.5 * (own[ba] + below[ba]) : adjacentWall ? own[ba] : 0.0;
+            // eq. 28: tau_f . S_f with S_f = +A e_a on the high face, -A e_a on the low face
+            f[b] += area[a] * (high - low);
+          }
+        }
+        if (!(epsS[c] > 0.0)) f.setZero();   // no particles to carry it [choice]
+        Eigen::Map<Vec3>(force + 3 * c) = f;
+      }
 }
 
 Vec3 viscousParticleForce(const Grid& grid, const ParticleStencil& s, double particleVolume, const double* epsS,

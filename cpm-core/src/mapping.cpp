@@ -21,8 +21,8 @@ double interpolateScalar(const Grid& grid, const ParticleStencil& s, const doubl
 }
 
 Vec3 interpolateVec3(const Grid& grid, const ParticleStencil& s, const double* field) {
-  Vec3 value = Vec3::Zero();
-  interpolateComponents(grid, s, field, 3, value.data());
+  Vec3 value;
+  interpolateFixed<3>(grid, s, field, value.data());
   return value;
 }
 
@@ -44,7 +44,7 @@ void mapComponents(const Grid& grid, const ParticleStencil& s, const double* val
 void mapSolidsFraction(const Grid& grid, const ParticleStencil* stencils, ConstScalarView particleVolume,
                        double* epsS) {
   std::fill(epsS, epsS + grid.numCells(), 0.0);
-  for (std::size_t i = 0; i < particleVolume.n; ++i) mapComponents(grid, stencils[i], &particleVolume[i], 1, epsS, 1);
+  for (std::size_t i = 0; i < particleVolume.n; ++i) mapFixed<1, 1>(grid, stencils[i], &particleVolume[i], epsS);
   const double invCellVolume = 1.0 / grid.cellVolume();   // eq. 18
   for (std::size_t c = 0; c < grid.numCells(); ++c) epsS[c] *= invCellVolume;
 }

@@ -18,4 +18,10 @@ std::invalid_argument unknownName(const std::string& what, const std::string& na
   return std::invalid_argument("cpm: unknown " + what + " '" + name + "' (valid: " + list + ")");
 }
 
+int nameIndex(const std::string& what, const std::string& name, const std::vector<std::string>& valid) {
+  const auto it = std::find(valid.begin(), valid.end(), lowercase(name));
+  if (it == valid.end()) throw unknownName(what, name, valid);
+  return static_cast<int>(it - valid.begin());
+}
+
 }  // namespace cpm::detail

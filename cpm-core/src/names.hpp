@@ -11,5 +11,7 @@ std::string lowercase(std::string s);
 // "cpm: unknown <what> 'name' (valid: a, b, c)"
 std::invalid_argument unknownName(const std::string& what, const std::string& name,
                                   const std::vector<std::string>& valid);
+// Position of lowercase(name) in valid (lowercase names); throws unknownName otherwise.
+int nameIndex(const std::string& what, const std::string& name, const std::vector<std::string>& valid);
 
 }  // namespace cpm::detail

@@ -52,9 +52,7 @@ void Stepper::accumulate(const ParticleArrays& p) {
   computeStencils(grid_, asConst(p.position), stencils_.data());   // section 4
   for (std::size_t i = 0; i < p.size(); ++i) volume_[i] = sphereVolume(p.radius[i]);
   sortByHomeCell(p.size());
-  clearCellSums(cellSums_.data(), grid_.numCells());
-  for (std::uint32_t i : order_)   // section 5 (a)
-    accumulateParticle(grid_, stencils_[i], p.position.at(i), p.velocity.at(i), p.mass[i], volume_[i], cellSums_.data());
+  accumulateCellSums(grid_, stencils_.data(), p, {volume_.data(), p.size()}, cellSums_.data(), order_.data());   // section 5 (a)
 }
 
 void Stepper::finalise() {

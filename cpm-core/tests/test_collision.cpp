@@ -255,6 +255,10 @@ TEST(MinMod, OpenFoamVariantKeepsTheSmallerMagnitudeWhateverTheSign) {
   EXPECT_THROW(minModFromName("superbee"), std::invalid_argument);
   EXPECT_EQ(limiterFromName("projected"), LimiterVariant::Projected);
   EXPECT_EQ(limiterFromName("approach"), LimiterVariant::Approach);
+  for (std::size_t k = 0; k < limiterNames().size(); ++k)   // every listed name maps to its enumerator
+    EXPECT_EQ(limiterFromName(limiterNames()[k]), static_cast<LimiterVariant>(k));
+  for (std::size_t k = 0; k < minModNames().size(); ++k)
+    EXPECT_EQ(minModFromName(minModNames()[k]), static_cast<MinModVariant>(k));
 }
 
 // The paper's absolute limiter -(1+e)|u_i| du_rel/|du_rel| injects energy

@@ -301,5 +301,23 @@ TEST(RegularisedInverse, InvertsFullRankAndDropsNullDirections) {
   EXPECT_EQ(rank, 3);
 }
 
+TEST(CellSums, OrderOnlyChangesTheSummationOrder) {
+  // accumulateCellSums with a permutation (the stepper's home-cell order) gives the sums of the plain order.
+  const Grid g = test::table3Grid();
+  std::mt19937_64 rng(11);
+  Particles p;
+  for (int i = 0; i < 500; ++i) p.add(test::uniformPoint(rng, test::gridLo(g), test::gridHi(g)), Vec3(0.1 * i, -0.2, 0.3));
+  std::vector<ParticleStencil> st(p.size());
+  computeStencils(g, asConst(p.view().position), st.data());
+  std::vector<double> volume(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) volume[i] = sphereVolume(p.radius[i]);
+  std::vector<std::uint32_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(order.size() - 1 - i);
+  std::vector<double> plain(kCellSumStride * g.numCells()), permuted(plain.size(), 1.0);
+  accumulateCellSums(g, st.data(), p.view(), {volume.data(), volume.size()}, plain.data());
+  accumulateCellSums(g, st.data(), p.view(), {volume.data(), volume.size()}, permuted.data(), order.data());
+  for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_NEAR(permuted[k], plain[k], 1e-12 * (1.0 + std::abs(plain[k])));
+}
+
 }  // namespace
 }  // namespace cpm

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "cpm/grid.hpp"
@@ -112,9 +113,11 @@ void clearCellSums(double* sums, std::size_t numCells);
 void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double* r, const double* u, double mass,
                         double volume, double* sums);
 
-// Clears sums (kCellSumStride * numCells) and adds every particle.
+// Clears sums (kCellSumStride * numCells) and adds every particle, in the
+// order order[0 .. n) when given (a permutation of 0 .. n-1, e.g. sorted by
+// home cell for cache locality), else 0 .. n-1.
 void accumulateCellSums(const Grid& grid, const ParticleStencil* stencils, const ParticleArrays& particles,
-                        ConstScalarView volume, double* sums);
+                        ConstScalarView volume, double* sums, const std::uint32_t* order = nullptr);
 
 // Statistics of one cell from its kCellSumStride sums; cellCentre is x_c,
 // minCellEdge the smallest cell edge (for the spread threshold).

@@ -25,7 +25,8 @@ namespace cpm {
 // (1+e) a), a = max(-u_i . du_I/|du_I|, 0) the particle's speed against the
 // push: a hard-sphere reflection of that component off material at rest.
 enum class LimiterVariant { Absolute, Relative, Projected, Approach };
-// "absolute" | "relative" | "projected"; throws std::invalid_argument listing them.
+// "absolute" | "relative" | "projected" | "approach" (limiterNames(), in the
+// order of the enumerators); throws std::invalid_argument listing them.
 LimiterVariant limiterFromName(const std::string& name);
 const std::vector<std::string>& limiterNames();
 
@@ -33,7 +34,7 @@ const std::vector<std::string>& limiterNames();
 // magnitude, componentwise; default) or OpenFoam (OpenFOAM's minMod, the
 // smaller magnitude with its own sign, componentwise, never 0).
 enum class MinModVariant { Tvd, OpenFoam };
-MinModVariant minModFromName(const std::string& name);   // "tvd" | "openfoam"
+MinModVariant minModFromName(const std::string& name);   // "tvd" | "openfoam" (minModNames(), enumerator order)
 const std::vector<std::string>& minModNames();
 
 // Stress on wall faces in the Gauss sum of section 7b [choice]:
