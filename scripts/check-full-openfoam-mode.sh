@@ -27,8 +27,7 @@ ldd "$work/build/bin/cpmFoam" | grep -E "libOpenFOAM|libPstream"
 cp -r "$root/cases/smoke" "$work/case"
 cd "$work/case/CFD"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-blockMesh > log.blockMesh 2>&1
-decomposePar -force > log.decomposePar 2>&1
-mpirun -np 2 --oversubscribe -x OMPI_ALLOW_RUN_AS_ROOT -x OMPI_ALLOW_RUN_AS_ROOT_CONFIRM -x WM_PROJECT_DIR \
-  "$work/build/bin/cpmCouplingCheck" -parallel 2>&1 | grep "cpmCouplingCheck:"
+CFDCPM_MPIRUN_ARGS=--oversubscribe bash "$root/cases/common/run-app.sh" 2 "$work/build/bin/cpmCouplingCheck" \
+  || { tail -n 30 log.cpmCouplingCheck; exit 1; }
+grep "cpmCouplingCheck:" log.cpmCouplingCheck
 echo "check-full-openfoam-mode.sh: OK"

@@ -36,14 +36,6 @@ for kv in "$@"; do
   esac
 done
 export PATH="$bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; exit 1; }
-if [ "$np" -gt 1 ]; then
-  sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/; s/n (1 1 [0-9]*)/n (1 1 $np)/" system/decomposeParDict
-  decomposePar -force > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
-  mpirun -np "$np" --oversubscribe -x OMPI_ALLOW_RUN_AS_ROOT -x OMPI_ALLOW_RUN_AS_ROOT_CONFIRM -x WM_PROJECT_DIR \
-    cpmFoam -parallel > log.cpmFoam 2>&1 || { tail -n 40 log.cpmFoam; exit 1; }
-else
-  cpmFoam > log.cpmFoam 2>&1 || { tail -n 40 log.cpmFoam; exit 1; }
-fi
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1   # tests run as root
+CFDCPM_MPIRUN_ARGS=--oversubscribe bash "$common/run-app.sh" "$np" cpmFoam || { tail -n 40 log.cpmFoam; exit 1; }
 grep "cpmFoam: t =" log.cpmFoam | tail -n 1

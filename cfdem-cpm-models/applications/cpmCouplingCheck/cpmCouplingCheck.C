@@ -9,18 +9,13 @@
         cpmCouplingCheck [-liggghts ../DEM/in.liggghts] [-parallel]
 \*---------------------------------------------------------------------------*/
 
-#include <mpi.h>
-
 #include "fvCFD.H"
 #include "Random.H"
 
 #include "cpmMeshGrid.H"
+#include "cpmMpiSession.H"
+#include "dataExchangeModel.H"
 #include "locateModel.H"
-
-// LIGGGHTS (LAMMPS) library interface
-#include "lammps.h"
-#include "input.h"
-#include "atom.h"
 
 int main(int argc, char *argv[])
 {
@@ -45,15 +40,7 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
 
-    // With -parallel, OpenFOAM's Pstream has initialised MPI; without it,
-    // nothing has, and LIGGGHTS needs an MPI communicator: initialise it here.
-    int mpiReady = 0;
-    MPI_Initialized(&mpiReady);
-    const bool ownMpi = !mpiReady;
-    if (ownMpi)
-    {
-        MPI_Init(nullptr, nullptr);
-    }
+    const cpmMpiSession mpi;   // a serial run needs MPI for LIGGGHTS
 
     #include "createTime.H"
     #include "createMesh.H"
@@ -131,42 +118,22 @@ int main(int argc, char *argv[])
         {
             FatalErrorInFunction << "uniformGrid and engineSearch disagree" << exit(FatalError);
         }
-        if (ownMpi) MPI_Finalize();
         Info<< "End" << endl;
         return 0;
     }
 
-    const fileName script =
-        args.lookupOrDefault<fileName>("liggghts", "../DEM/in.liggghts");
-    const fileName scriptPath =
-        script.isAbsolute() ? script : fileName(args.rootPath()/args.globalCaseName()/script);
-    if (!isFile(scriptPath))
-    {
-        FatalErrorInFunction
-            << "LIGGGHTS input script " << scriptPath << " not found"
-            << exit(FatalError);
-    }
+    // The same in-process LIGGGHTS as cpmFoam's, on the solver's ranks
+    dictionary coupling;
+    coupling.add("dataExchangeModel", word("liggghtsInProcess"));
+    dictionary props;
+    props.add("liggghtsScript", args.lookupOrDefault<fileName>("liggghts", "../DEM/in.liggghts"));
+    coupling.add("liggghtsInProcessProps", props);
+    const label nParticles =
+        label(dataExchangeModel::New(coupling, args.rootPath()/args.globalCaseName())->totalParticles());
 
-    // Ranks share MPI_COMM_WORLD with OpenFOAM's world communicator.
-    const char *lmpArgs[] = {"liggghts", "-log", "log.liggghts", "-echo", "none"};
-    int lmpArgc = sizeof(lmpArgs)/sizeof(lmpArgs[0]);
-    LAMMPS_NS::LAMMPS *lmp =
-        new LAMMPS_NS::LAMMPS(lmpArgc, const_cast<char**>(lmpArgs), MPI_COMM_WORLD);
-    lmp->input->file(scriptPath.c_str());
+    Info<< "cpmCouplingCheck: mesh cells " << returnReduce(mesh.nCells(), sumOp<label>())
+        << ", particles " << nParticles << ", ranks " << Pstream::nProcs() << endl;
 
-    const label nCells = returnReduce(mesh.nCells(), sumOp<label>());
-    const double nParticles = double(lmp->atom->natoms);
-
-    Info<< "cpmCouplingCheck: mesh cells " << nCells
-        << ", particles " << label(nParticles)
-        << ", ranks " << Pstream::nProcs() << endl;
-
-    delete lmp;
-
-    if (ownMpi)
-    {
-        MPI_Finalize();
-    }
     Info<< "End" << endl;
     return 0;
 }

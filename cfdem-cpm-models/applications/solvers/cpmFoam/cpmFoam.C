@@ -11,13 +11,12 @@
     Usage (in the case's CFD/ folder):  cpmFoam [-parallel]
 \*---------------------------------------------------------------------------*/
 
-#include <mpi.h>
-
 #include "fvCFD.H"
 #include "pisoControl.H"
 #include "constrainHbyA.H"
 #include "OFstream.H"
 
+#include "cpmMpiSession.H"
 #include "cpmParticleCloud.H"
 #include "patchPressure.H"
 
@@ -31,11 +30,7 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
 
-    // With -parallel OpenFOAM has initialised MPI; serial runs need it for LIGGGHTS.
-    int mpiReady = 0;
-    MPI_Initialized(&mpiReady);
-    const bool ownMpi = !mpiReady;
-    if (ownMpi) MPI_Init(nullptr, nullptr);
+    const cpmMpiSession mpi;   // a serial run needs MPI for LIGGGHTS
 
     #include "createTime.H"
     #include "createMesh.H"
@@ -61,6 +56,7 @@ int main(int argc, char *argv[])
         );
         const label patchA = mesh.boundaryMesh().findPatchID(dpPatches[0]);
         const label patchB = mesh.boundaryMesh().findPatchID(dpPatches[1]);
+        const patchPressureProbe pressureA(mesh, patchA), pressureB(mesh, patchB);
         autoPtr<OFstream> dpFile;
         if (Pstream::master() && patchA >= 0 && patchB >= 0)
         {
@@ -93,10 +89,7 @@ int main(int argc, char *argv[])
 
             if (patchA >= 0 && patchB >= 0)
             {
-                const scalar dp = rho.value()*
-                (
-                    extrapolatedPatchPressure(mesh, p, patchA) - extrapolatedPatchPressure(mesh, p, patchB)
-                );
+                const scalar dp = rho.value()*(pressureA(p) - pressureB(p));
                 if (dpFile.valid())
                 {
                     dpFile() << runTime.value() << " " << dp << " " << cloud.totalParticles() << endl;
@@ -110,7 +103,6 @@ int main(int argc, char *argv[])
         cloud.log(runTime, true);   // the final numbers, whatever the interval
     }
 
-    if (ownMpi) MPI_Finalize();
     Info<< "End\n" << endl;
     return 0;
 }

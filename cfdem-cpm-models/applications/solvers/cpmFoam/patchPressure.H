@@ -3,37 +3,56 @@
 // normal gradient), which misses the pressure drop over the first half cell;
 // here each face gets 1.5 p_P - 0.5 p_Q from its cell P and the next cell Q
 // inward along the face normal (exact for a linear p on a uniform mesh).
+// The cells P and Q are found once; evaluating is a loop over the faces.
 namespace Foam
 {
 
-inline scalar extrapolatedPatchPressure(const fvMesh& mesh, const volScalarField& p, label patchi)
+class patchPressureProbe
 {
-    const fvPatch& patch = mesh.boundary()[patchi];
-    const labelUList& faceCells = patch.faceCells();
-    const vectorField nf(patch.nf());
-    const scalarField& magSf = patch.magSf();
-    const surfaceVectorField& Sf = mesh.Sf();
-    scalar sum = 0, area = 0;
-    forAll(faceCells, i)
+    labelList inner_, next_;   // P and Q of each face (Q = -1: none, use p_P)
+    scalarField magSf_;
+
+public:
+    patchPressureProbe(const fvMesh& mesh, label patchi)
     {
-        const label P = faceCells[i];
-        label Q = -1;
-        scalar best = 0.5;
-        for (const label facei : mesh.cells()[P])
+        if (patchi < 0) return;
+        const fvPatch& patch = mesh.boundary()[patchi];
+        inner_ = patch.faceCells();
+        next_.setSize(inner_.size(), -1);
+        magSf_ = patch.magSf();
+        const vectorField nf(patch.nf());
+        const surfaceVectorField& Sf = mesh.Sf();
+        forAll(inner_, i)
         {
-            if (!mesh.isInternalFace(facei)) continue;
-            const label other = mesh.owner()[facei] == P ? mesh.neighbour()[facei] : mesh.owner()[facei];
-            // inward: the face of P opposite the patch face
-            const scalar align = -(nf[i] & Sf[facei])/mag(Sf[facei])*(mesh.owner()[facei] == P ? 1 : -1);
-            if (align > best) { best = align; Q = other; }
+            const label P = inner_[i];
+            scalar best = 0.5;
+            for (const label facei : mesh.cells()[P])
+            {
+                if (!mesh.isInternalFace(facei)) continue;
+                const bool owned = mesh.owner()[facei] == P;
+                // inward: the face of P opposite the patch face
+                const scalar align = -(nf[i] & Sf[facei])/mag(Sf[facei])*(owned ? 1 : -1);
+                if (align > best)
+                {
+                    best = align;
+                    next_[i] = owned ? mesh.neighbour()[facei] : mesh.owner()[facei];
+                }
+            }
         }
-        const scalar pFace = Q >= 0 ? 1.5*p[P] - 0.5*p[Q] : p[P];
-        sum += magSf[i]*pFace;
-        area += magSf[i];
     }
-    reduce(sum, sumOp<scalar>());
-    reduce(area, sumOp<scalar>());
-    return area > 0 ? sum/area : 0;
-}
+
+    //- Area average over the patch (all ranks)
+    scalar operator()(const volScalarField& p) const
+    {
+        scalar total = 0;
+        forAll(inner_, i)
+        {
+            const label P = inner_[i], Q = next_[i];
+            total += magSf_[i]*(Q >= 0 ? 1.5*p[P] - 0.5*p[Q] : p[P]);
+        }
+        const scalar area = gSum(magSf_);
+        return area > 0 ? returnReduce(total, sumOp<scalar>())/area : 0;
+    }
+};
 
 } // End namespace Foam

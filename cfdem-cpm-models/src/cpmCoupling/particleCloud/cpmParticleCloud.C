@@ -25,7 +25,6 @@ Foam::cpmParticleCloud::cpmParticleCloud
 )
 :
     mesh_(mesh),
-    dict_(couplingDict),
     modelType_(ModelType::A),
     minVoidfraction_(couplingDict.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
     logInterval_(couplingDict.lookupOrDefault<label>("logInterval", 10)),

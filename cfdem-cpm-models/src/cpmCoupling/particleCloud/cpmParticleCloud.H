@@ -37,7 +37,6 @@ public:
 
 private:
     const fvMesh& mesh_;
-    const dictionary& dict_;
     ModelType modelType_;
     cpm::FluidProperties fluid_;
     scalar minVoidfraction_;

@@ -73,10 +73,6 @@ public:
         lmp_ = new LAMMPS_NS::LAMMPS(argc, const_cast<char**>(args), MPI_COMM_WORLD);
         Info<< "LIGGGHTS in-process: running " << script << " (log: log.liggghts)" << endl;
         lmp_->input->file(script.c_str());
-        // The arrays must exist before the first exchange.
-        property("Ksl", "scalar");
-        property("uf", "vector");
-        property("dragforce", "vector");
     }
 
     ~liggghtsInProcess() override { delete lmp_; }
