@@ -88,15 +88,14 @@ cpm_run_test(liggghts_fix_cpm_freefall_ss INPUT ${INPUTS}/in.freefall VARS stres
 cpm_run_test(liggghts_fix_cpm_freefall_hc_report INPUT ${INPUTS}/in.freefall VARS stress=hc
   CHECK "${CHECK_CPM} freefall log.liggghts --dt 0.0002 --g -9.81 --report-only")
 
-# Pour and settle 6192 particles (issue 4, 5a), then stay at rest (5b): over
-# 0.5 s at dt = 1e-4 the mean displacement rate stays below 1e-3 m/s, and the
-# instantaneous mean speed, whose floor at rest is about e g dt (the gravity
-# kick that the collision update takes back each step), is below 1e-3 m/s at
-# dt = 2.5e-5 (docs/fix_cpm.md).
-cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss settle=25000 rest=5000 restfine=4000
-  CHECK "${CHECK_CPM} pour log.liggghts cells_25000.vtk --eps-max 0.64 \
-         && ${CHECK_CPM} rest log.liggghts --column dmean --from 30000 --to 30000 --scale 2 --below 1e-3 \
-         && ${CHECK_CPM} rest log.liggghts --column vmean --from 32000 --below 1e-3")
+# Pour and settle 6192 particles (issue 4, 5a), then stay at rest (5b): with
+# the default options at dt = 1e-4, from 4 s after the release the mean
+# particle speed stays below 1e-3 m/s at every output step of one second, and
+# the mean displacement over that second stays below 1 mm (docs/fix_cpm.md).
+cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss settle=40000 rest=10000
+  CHECK "${CHECK_CPM} pour log.liggghts cells_40000.vtk --eps-max 0.64 \
+         && ${CHECK_CPM} rest log.liggghts --column vmean --from 40000 --below 1e-3 \
+         && ${CHECK_CPM} rest log.liggghts --column dmean --from 50000 --below 1e-3")
 
 # ---- bad input: each error names the problem ------------------------------
 function(cpm_error_test name expected)

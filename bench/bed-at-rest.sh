@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# A settled bed under each pressure-correction limiter (issue 4, point 5b).
+#   bench/bed-at-rest.sh [SECONDS]     (simulated seconds of each rest run, default 1)
+# Pours and settles tests/inputs/in.pour's 6192 beads once (4 s at dt = 1e-4,
+# default options), then runs the settled bed for SECONDS under each limiter
+# at dt = 1e-4, and under absolute (the default) and projected at dt = 5e-5
+# and 2e-4 (the Table 3 step, used by cases/goldschmidt). Prints the
+# largest and the mean of the mean particle speed (sampled every 100 steps),
+# the mean displacement and the drop of the mean height over the run.
+# Work files in out/bench-bed-at-rest/.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+seconds=${1:-1}
+bash "$root/scripts/build.sh" > /dev/null
+liggghts=${CFDCPM_BUILD_DIR:-$root/build}/bin/liggghts
+work=$root/out/bench-bed-at-rest
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+
+fail() { echo "bed-at-rest.sh: the $1 run failed:"; tail -n 20 "$2"; exit 1; }
+echo "settling the bed (4 s simulated, about a minute) ..."
+"$liggghts" -in "$root/tests/inputs/in.pour" -var stress ss -var settle 40000 -var rest 0 -echo none \
+  -log log.settle > screen.settle 2>&1 || fail settle screen.settle
+
+printf '%-10s %8s %14s %15s %12s %12s %8s\n' limiter dt max_vmean_m/s mean_vmean_m/s dmean_mm dz_mean_mm wall_s
+run() {   # limiter dt
+  local tag=$1_$2 steps start end
+  steps=$(awk -v t="$seconds" -v dt="$2" 'BEGIN { printf "%d", t / dt + 0.5 }')
+  start=$(date +%s.%N)
+  "$liggghts" -in "$root/bench/bed-at-rest/in.rest" -var limiter "$1" -var dt "$2" -var steps "$steps" \
+    -echo none -log "log.$tag" > "screen.$tag" 2>&1 || fail "$tag" "screen.$tag"
+  end=$(date +%s.%N)
+  python3 - "log.$tag" "$1" "$2" "$start" "$end" "$root/tests/integration" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[6])
+from cpm_logs import thermo_rows
+rows = thermo_rows(sys.argv[1])
+v = [r["vmean"] for r in rows[1:]]   # the first row is the restart's state
+print(f"{sys.argv[2]:<10} {sys.argv[3]:>8} {max(v):14.3e} {sum(v) / len(v):15.3e} "
+      f"{1e3 * rows[-1]['dmean']:12.3f} {1e3 * (rows[0]['zmean'] - rows[-1]['zmean']):12.3f} "
+      f"{float(sys.argv[5]) - float(sys.argv[4]):8.1f}")
+PY
+}
+for limiter in absolute relative projected approach; do run "$limiter" 1e-4; done
+for dt in 5e-5 2e-4; do run absolute "$dt"; run projected "$dt"; done
+echo "(logs in $work; the default is absolute: issue 4 asks for a mean speed below 1e-3 m/s)"
