@@ -6,7 +6,8 @@
 # at dt = 1e-4, and under absolute (the default) and projected at dt = 5e-5
 # and 2e-4 (the Table 3 step, used by cases/goldschmidt). Prints the
 # largest and the mean of the mean particle speed (sampled every 100 steps),
-# the mean displacement and the drop of the mean height over the run.
+# the mean displacement and the drop of the mean height over the run, and
+# plots the mean speed against time (out/bench-bed-at-rest/bed-at-rest.png).
 # Work files in out/bench-bed-at-rest/.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -42,4 +43,7 @@ PY
 }
 for limiter in absolute relative projected approach; do run "$limiter" 1e-4; done
 for dt in 5e-5 2e-4; do run absolute "$dt"; run projected "$dt"; done
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+"$py" "$root/bench/bed-at-rest/plot.py" "$work" || echo "bed-at-rest.sh: no plot (needs python3-numpy and python3-matplotlib)"
 echo "(logs in $work; the default is absolute: issue 4 asks for a mean speed below 1e-3 m/s)"
