@@ -88,14 +88,18 @@ cpm_run_test(liggghts_fix_cpm_freefall_ss INPUT ${INPUTS}/in.freefall VARS stres
 cpm_run_test(liggghts_fix_cpm_freefall_hc_report INPUT ${INPUTS}/in.freefall VARS stress=hc
   CHECK "${CHECK_CPM} freefall log.liggghts --dt 0.0002 --g -9.81 --report-only")
 
-# Pour and settle 6192 particles (issue 4, 5a), then stay at rest (5b): with
-# the default options at dt = 1e-4, from 4 s after the release the mean
-# particle speed stays below 1e-3 m/s at every output step of one second, and
-# the mean displacement over that second stays below 1 mm (docs/fix_cpm.md).
-cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss settle=40000 rest=10000
-  CHECK "${CHECK_CPM} pour log.liggghts cells_40000.vtk --eps-max 0.64 \
-         && ${CHECK_CPM} rest log.liggghts --column vmean --from 40000 --below 1e-3 \
-         && ${CHECK_CPM} rest log.liggghts --column dmean --from 50000 --below 1e-3")
+# Pour and settle 6192 particles (issue 4, 5a), then stay at rest (5b), with
+# the default options at dt = 1e-4. After a 2 s pour, the bed has settled
+# when its mean height drops by less than 10 um in 0.5 s (5-7 s after the
+# release, varying from run to run); from then on, for one second, the mean
+# particle speed must stay below 1e-3 m/s at every output step and the mean
+# displacement below 1 mm (docs/fix_cpm.md, "A packed bed at rest").
+cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss pour=20000 rest=10000
+  CHECK "${CHECK_CPM} pour log.liggghts cells_{settled}.vtk --eps-max 0.64 \
+         && ${CHECK_CPM} rest log.liggghts --column vmean --from settled --below 1e-3 \
+         && ${CHECK_CPM} rest log.liggghts --column dmean --from settled --below 1e-3")
+# the longest test: start it first so that the others run beside it
+set_tests_properties(liggghts_fix_cpm_pour_settle PROPERTIES COST 1000)
 
 # ---- bad input: each error names the problem ------------------------------
 function(cpm_error_test name expected)

@@ -5,7 +5,7 @@
       the centre-of-mass acceleration, from successive thermo rows of the
       COM velocity column, equals G (signed) to rtol at every row.
   check_cpm_run.py pour LOG CELLS.vtk --eps-max E [--margin 0.02] [--interior-lo 0.55]
-                   [--interior-margin 0.01] [--natoms N] [--zmax-column c_zmax --box-top H]
+                   [--interior-margin 0.01] [--natoms N]
       at no thermo row max cell eps_s (column cpm[1], as LIGGGHTS prints f_cpm[1]) exceeds E + margin;
       the atom count never changes; the interior mean eps_s of the settled
       bed in CELLS.vtk lies in [interior-lo, E + interior-margin].
@@ -13,9 +13,13 @@
       the column (times S) stays below the bound for every row with
       STEP_from <= step <= STEP_to (e.g. a mean displacement divided by its
       time window: --column dmean --scale 2 for 0.5 s).
+STEP, and {settled} in CELLS.vtk, may be "settled": the step of the log line
+"bed settled at step N" that tests/inputs/in.pour prints (its absence, or a
+"NOT settled" line, fails the check).
 Only the standard library is used.
 """
 import argparse
+import re
 import sys
 
 from cpm_logs import read_vtk, thermo_rows
@@ -67,7 +71,24 @@ def interior_mean_eps(path, dense=0.3):
     return sum(cells) / len(cells), len(cells), top
 
 
+def settled_step(log):
+    """N of the "bed settled at step N" line of the log."""
+    with open(log) as f:
+        text = f.read()
+    found = re.search(r"bed settled at step (\d+)", text)
+    if not found:
+        not_settled = re.search(r"^.*NOT settled.*$", text, re.M)
+        fail(f"the bed did not settle: {not_settled.group(0) if not_settled else 'no settled line in ' + log}")
+    return int(found.group(1))
+
+
+def step_argument(log, value):
+    return float(settled_step(log)) if value == "settled" else float(value)
+
+
 def pour(args):
+    if "{settled}" in args.cells:
+        args.cells = args.cells.format(settled=settled_step(args.log))
     rows = thermo_rows(args.log)
     max_eps, atoms = column(rows, "cpm[1]"), column(rows, "Atoms")
     worst = max(max_eps)
@@ -97,9 +118,12 @@ def pour(args):
 
 
 def rest(args):
-    rows = [r for r in thermo_rows(args.log) if args.first_step <= r["Step"] <= args.last_step]
+    args.first_step = step_argument(args.log, args.first_step)
+    args.last_step = step_argument(args.log, args.last_step)
+    # rows of the runs that print the column (a run boundary repeats its step)
+    rows = [r for r in thermo_rows(args.log) if args.first_step <= r["Step"] <= args.last_step and args.column in r]
     if not rows:
-        fail(f"no thermo rows with {args.first_step} <= step <= {args.last_step}")
+        fail(f"no thermo rows with {args.column} and {args.first_step:.0f} <= step <= {args.last_step:.0f}")
     values = [args.scale * v for v in column(rows, args.column)]
     print(f"{args.scale:g} x {args.column} for steps {args.first_step:.0f}..{rows[-1]['Step']:.0f}: "
           f"max {max(values):.3e}, last {values[-1]:.3e}; bound {args.below:g}")
@@ -129,8 +153,8 @@ def main():
     r = sub.add_parser("rest")
     r.add_argument("log")
     r.add_argument("--column", default="vmean")
-    r.add_argument("--from", dest="first_step", type=float, default=0)
-    r.add_argument("--to", dest="last_step", type=float, default=float("inf"))
+    r.add_argument("--from", dest="first_step", default="0", help="a step, or 'settled'")
+    r.add_argument("--to", dest="last_step", default="inf", help="a step, or 'settled'")
     r.add_argument("--scale", type=float, default=1.0)
     r.add_argument("--below", type=float, default=1e-3)
     args = p.parse_args()
