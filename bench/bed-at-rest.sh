@@ -2,10 +2,12 @@
 # A settled bed under each pressure-correction limiter (issue 4, point 5b).
 #   bench/bed-at-rest.sh [SECONDS]     (simulated seconds of each rest run, default 1)
 # Pours and settles tests/inputs/in.pour's 6192 beads once (dt = 1e-4, default
-# options, until the mean height drops by less than 10 um in 0.5 s), then runs the settled bed for SECONDS under each limiter
+# options, until the mean height changes by less than 10 um in each of two
+# successive 0.5 s), then runs the settled bed for SECONDS under each limiter
 # at dt = 1e-4, and under absolute (the default) and projected at dt = 5e-5
 # and 2e-4 (the Table 3 step, used by cases/goldschmidt). Prints the
-# largest and the mean of the mean particle speed (sampled every 100 steps),
+# largest and the time average of the mean particle speed (every 100 steps,
+# without the first row, the settled state itself),
 # the mean displacement and the drop of the mean height over the run, and
 # plots the mean speed against time (out/bench-bed-at-rest/bed-at-rest.png).
 # Work files in out/bench-bed-at-rest/.
@@ -18,11 +20,12 @@ work=$root/out/bench-bed-at-rest
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 
 fail() { echo "bed-at-rest.sh: the $1 run failed:"; tail -n 20 "$2"; exit 1; }
-echo "pouring and settling the bed (5-7 s simulated, 1.5 min) ..."
+echo "pouring and settling the bed (5-7.5 s simulated, about 1.5 min) ..."
 "$liggghts" -in "$root/tests/inputs/in.pour" -var stress ss -var pour 20000 -var rest 0 -echo none \
   -log log.settle > screen.settle 2>&1 || fail settle screen.settle
-[ -f settled.restart ] || { grep "NOT settled" log.settle; exit 1; }
-grep "bed settled at step" log.settle
+[ -f settled.restart ] || { echo "bed-at-rest.sh: the bed did not settle:"
+                            grep "bed NOT settled" log.settle || tail -n 20 screen.settle; exit 1; }
+grep "^in.pour: bed settled at step" log.settle
 
 printf '%-10s %8s %14s %15s %12s %12s %8s\n' limiter dt max_vmean_m/s mean_vmean_m/s dmean_mm dz_mean_mm wall_s
 run() {   # limiter dt

@@ -90,10 +90,11 @@ cpm_run_test(liggghts_fix_cpm_freefall_hc_report INPUT ${INPUTS}/in.freefall VAR
 
 # Pour and settle 6192 particles (issue 4, 5a), then stay at rest (5b), with
 # the default options at dt = 1e-4. After a 2 s pour, the bed has settled
-# when its mean height drops by less than 10 um in 0.5 s (5-7 s after the
-# release, varying from run to run); from then on, for one second, the mean
-# particle speed must stay below 1e-3 m/s at every output step and the mean
-# displacement below 1 mm (docs/fix_cpm.md, "A packed bed at rest").
+# when its mean height changes by less than 10 um in each of two successive
+# 0.5 s (5-7.5 s after the release, depending on round-off); from then on,
+# for one second, the mean particle speed must stay below 1e-3 m/s at every
+# output step (0.69-0.80e-3 in the runs of docs/fix_cpm.md) and the mean
+# displacement below 1 mm.
 cpm_run_test(liggghts_fix_cpm_pour_settle INPUT ${INPUTS}/in.pour VARS stress=ss pour=20000 rest=10000
   CHECK "${CHECK_CPM} pour log.liggghts cells_{settled}.vtk --eps-max 0.64 \
          && ${CHECK_CPM} rest log.liggghts --column vmean --from settled --below 1e-3 \

@@ -19,6 +19,7 @@ STEP, and {settled} in CELLS.vtk, may be "settled": the step of the log line
 Only the standard library is used.
 """
 import argparse
+import os
 import re
 import sys
 
@@ -75,20 +76,32 @@ def settled_step(log):
     """N of the "bed settled at step N" line of the log."""
     with open(log) as f:
         text = f.read()
-    found = re.search(r"bed settled at step (\d+)", text)
+    found = re.search(r"^in\.pour: bed settled at step (\d+)", text, re.M)
     if not found:
-        not_settled = re.search(r"^.*NOT settled.*$", text, re.M)
+        not_settled = re.search(r"^in\.pour: bed NOT settled.*$", text, re.M)
         fail(f"the bed did not settle: {not_settled.group(0) if not_settled else 'no settled line in ' + log}")
     return int(found.group(1))
 
 
+def step_value(text):
+    """argparse type of --from/--to: a step number or 'settled'."""
+    if text == "settled":
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is neither a step number nor 'settled'")
+
+
 def step_argument(log, value):
-    return float(settled_step(log)) if value == "settled" else float(value)
+    return float(settled_step(log)) if value == "settled" else value
 
 
 def pour(args):
     if "{settled}" in args.cells:
         args.cells = args.cells.format(settled=settled_step(args.log))
+    if not os.path.isfile(args.cells):
+        fail(f"no cell file {args.cells} (the fix writes one every 'vtk N' steps)")
     rows = thermo_rows(args.log)
     max_eps, atoms = column(rows, "cpm[1]"), column(rows, "Atoms")
     worst = max(max_eps)
@@ -120,8 +133,11 @@ def pour(args):
 def rest(args):
     args.first_step = step_argument(args.log, args.first_step)
     args.last_step = step_argument(args.log, args.last_step)
+    all_rows = thermo_rows(args.log)
+    if not any(args.column in r for r in all_rows):
+        fail(f"no thermo column '{args.column}' in {args.log} (have: {' '.join(all_rows[-1])})")
     # rows of the runs that print the column (a run boundary repeats its step)
-    rows = [r for r in thermo_rows(args.log) if args.first_step <= r["Step"] <= args.last_step and args.column in r]
+    rows = [r for r in all_rows if args.first_step <= r["Step"] <= args.last_step and args.column in r]
     if not rows:
         fail(f"no thermo rows with {args.column} and {args.first_step:.0f} <= step <= {args.last_step:.0f}")
     values = [args.scale * v for v in column(rows, args.column)]
@@ -153,8 +169,8 @@ def main():
     r = sub.add_parser("rest")
     r.add_argument("log")
     r.add_argument("--column", default="vmean")
-    r.add_argument("--from", dest="first_step", default="0", help="a step, or 'settled'")
-    r.add_argument("--to", dest="last_step", default="inf", help="a step, or 'settled'")
+    r.add_argument("--from", dest="first_step", type=step_value, default=0.0, help="a step, or 'settled'")
+    r.add_argument("--to", dest="last_step", type=step_value, default=float("inf"), help="a step, or 'settled'")
     r.add_argument("--scale", type=float, default=1.0)
     r.add_argument("--below", type=float, default=1e-3)
     args = p.parse_args()
