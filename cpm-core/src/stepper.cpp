@@ -74,9 +74,9 @@ void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forci
   halfKick(p, forcing, options_.dt);   // Table 2, step 5: u'
 }
 
-StepReport Stepper::applyCollisions(const ParticleArrays& p, ConstVec3View halfStepVelocity) {
+StepReport Stepper::applyCollisions(const ParticleArrays& p) {
   StepReport report;
-  const double* vHalf = halfStepVelocity.empty() ? halfStepVelocity_.data() : halfStepVelocity.data;
+  const double* vHalf = halfStepVelocity_.data();   // recorded by finishVerlet()
   const CollisionFields fields = collisionFields_.view();
   const double dt = options_.dt;
   const bool corrected = options_.positionUpdate == PositionUpdate::Corrected;
@@ -97,9 +97,9 @@ StepReport Stepper::applyCollisions(const ParticleArrays& p, ConstVec3View halfS
 
 std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, options_.walls, p); }
 
-StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forcing, ConstVec3View halfStepVelocity) {
+StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forcing) {
   finishVerlet(p, forcing);
-  StepReport report = applyCollisions(p, halfStepVelocity);
+  StepReport report = applyCollisions(p);
   report.wallCollisions = applyWalls(p);
   report.viscousCappedCells = viscousCapped_;
   return report;

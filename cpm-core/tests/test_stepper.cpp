@@ -75,7 +75,7 @@ TEST(Stepper, PhasesCalledOneByOneEqualStep) {
   EXPECT_EQ(a.v, b.v);
 }
 
-TEST(Stepper, ReorderingBetweenPhasesWithCallersHalfStepVelocity) {
+TEST(Stepper, ReorderingBetweenPhases) {
   // LIGGGHTS may sort or migrate atoms between initial_integrate and final_integrate.
   const Grid g = test::table3Grid();
   test::Particles a = packedBed(g, 2000, 0.05, 5);
@@ -83,12 +83,11 @@ TEST(Stepper, ReorderingBetweenPhasesWithCallersHalfStepVelocity) {
   test::Particles b = a;
   sa.step(a.view(), gravityOnly());
   sb.beginStep(b.view(), gravityOnly());
-  test::Particles reversed;   // the adaptor's atoms after a re-sort, with their per-atom v(t+dt/2)
+  test::Particles reversed;   // the adaptor's atoms after a re-sort, each with its v(t+dt/2)
   for (std::size_t i = b.size(); i-- > 0;) reversed.add(b.position(i), b.velocity(i), b.radius[i]);
-  const std::vector<double> halfStep = reversed.v;
   sb.accumulate(reversed.view());
   sb.finalise();
-  sb.endStep(reversed.view(), gravityOnly(), {halfStep.data(), reversed.size()});
+  sb.endStep(reversed.view(), gravityOnly());
   double worst = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
     worst = std::max(worst, (a.position(i) - reversed.position(a.size() - 1 - i)).norm());

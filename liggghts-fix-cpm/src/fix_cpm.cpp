@@ -28,6 +28,7 @@
 #include "modify.h"
 #include "update.h"
 
+#include "cpm/mapping.hpp"
 #include "cpm/stepper.hpp"
 #include "cpm_cell_vtk.h"
 #include "fix_cpm_stepper_options.h"
@@ -116,7 +117,7 @@ void FixCPM::buildStepper()
   for (int i = 0; i < atom->nlocal; ++i) {
     const double r = atom->radius[i];
     local[0] += 2.0 * r;
-    local[1] += atom->rmass[i] / (4.0 / 3.0 * M_PI * r * r * r);
+    local[1] += atom->rmass[i] / cpm::sphereVolume(r);
     local[2] += 1.0;
   }
   double global[3];

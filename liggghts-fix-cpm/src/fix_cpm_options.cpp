@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "cpm/collision.hpp"
+#include "cpm/stress.hpp"
 
 namespace cfdcpm {
 
@@ -111,7 +112,7 @@ const std::map<std::string, Handler>& handlers() {
              fail(std::string("keyword 'bounds': ") + names[2 * d + 1] + " must be larger than " + names[2 * d]);
          o.boundsFromBox = false;
        }},
-      {"stress", [](ArgReader& r, FixCpmOptions& o) { o.stressModel = r.choice("stress model", {"ss", "hc", "lun"}); }},
+      {"stress", [](ArgReader& r, FixCpmOptions& o) { o.stressModel = r.choice("stress model", cpm::stressModelNames()); }},
       {"eps_max", [](ArgReader& r, FixCpmOptions& o) { o.epsMax = r.numberIn("eps_max", 0.0, 1.0, true, true); }},
       {"delta", [](ArgReader& r, FixCpmOptions& o) { o.delta = r.numberIn("delta", 0.0, 1.0, true, true); }},
       {"hc_pstar", [](ArgReader& r, FixCpmOptions& o) { o.hcPressure = r.positive("P* [Pa]"); }},

@@ -65,18 +65,14 @@ class Stepper {
   double* cellSums() { return cellSums_.data(); }               // kCellSumStride * numCells doubles
   std::size_t cellSumCount() const { return cellSums_.size(); }
   void finalise();
-  // halfStepVelocity: v(t+dt/2) of every particle, in the current order.
-  // Leave it empty to use the copy beginStep() kept; a caller whose
-  // particles were re-ordered or migrated between beginStep and endStep
-  // (LIGGGHTS exchange/sort between initial_ and final_integrate) passes
-  // its own per-atom copy of the velocity right after beginStep().
-  StepReport endStep(const ParticleArrays& particles, const ParticleForcing& forcing,
-                     ConstVec3View halfStepVelocity = {});
+  // The particles may have been re-ordered or migrated since beginStep()
+  // (LIGGGHTS' exchange and sort between initial_ and final_integrate):
+  // v(t+dt/2) is taken from their velocities at the start of endStep().
+  StepReport endStep(const ParticleArrays& particles, const ParticleForcing& forcing);
 
   // endStep's parts, for callers (and the benchmark) that time them.
   void finishVerlet(const ParticleArrays& particles, const ParticleForcing& forcing);   // Table 2 step 5
-  StepReport applyCollisions(const ParticleArrays& particles,
-                             ConstVec3View halfStepVelocity = {});                      // section 7 + position
+  StepReport applyCollisions(const ParticleArrays& particles);                         // section 7 + position
   std::size_t applyWalls(const ParticleArrays& particles);                              // section 9
 
   // All phases with the same forcing for both half kicks (serial caller).

@@ -4,7 +4,7 @@ const volScalarField& viscousWeight = pressureWeight;
 
 fvVectorMatrix UEqn
 (
-    fvm::ddt(voidfraction, U) - fvm::Sp(fvc::ddt(voidfraction), U)
+    fvm::ddt(voidfraction, U) - fvm::Sp(ddtVoidfraction, U)
   + fvm::div(phi, U) - fvm::Sp(fvc::div(phi), U)
   - fvm::laplacian(viscousWeight*nu, U)
   - fvc::div(viscousWeight*nu*dev2(T(fvc::grad(U))))

@@ -77,6 +77,9 @@ int main(int argc, char *argv[])
             volScalarField pressureWeight("pressureWeight", voidfraction);
             if (!modelA) pressureWeight == dimensionedScalar("one", dimless, 1.0);
             const surfaceScalarField voidfractionf(fvc::interpolate(voidfraction));
+            const surfaceScalarField pressureWeightf(fvc::interpolate(pressureWeight));
+            // d(eps_f)/dt of this step, used by UEqn, every pEqn and the continuity error
+            const volScalarField ddtVoidfraction(fvc::ddt(voidfraction));
 
             #include "UEqn.H"
 

@@ -8,13 +8,13 @@
 
     // u = HbyA - rAU w grad p with w = eps_f (A) or 1 (B), so the
     // superficial flux is eps_f HbyA_f - eps_f w rAU snGrad(p) |S_f|
-    const surfaceScalarField Dp("Dp", voidfractionf*fvc::interpolate(pressureWeight)*rAUf);
+    const surfaceScalarField Dp("Dp", voidfractionf*pressureWeightf*rAUf);
 
     while (piso.correctNonOrthogonal())
     {
         fvScalarMatrix pEqn
         (
-            fvm::laplacian(Dp, p) == fvc::div(phiHbyA) + fvc::ddt(voidfraction)
+            fvm::laplacian(Dp, p) == fvc::div(phiHbyA) + ddtVoidfraction
         );
         pEqn.setReference(pRefCell, pRefValue);
         pEqn.solve(mesh.solver(p.select(piso.finalInnerIter())));

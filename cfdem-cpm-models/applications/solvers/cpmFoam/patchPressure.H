@@ -11,15 +11,17 @@ class patchPressureProbe
 {
     labelList inner_, next_;   // P and Q of each face (Q = -1: none, use p_P)
     scalarField magSf_;
+    scalar area_ = 0;          // patch area over all ranks, found once
 
 public:
     patchPressureProbe(const fvMesh& mesh, label patchi)
     {
-        if (patchi < 0) return;
+        if (patchi < 0) return;   // the same on every rank: area_ is 0 everywhere
         const fvPatch& patch = mesh.boundary()[patchi];
         inner_ = patch.faceCells();
         next_.setSize(inner_.size(), -1);
         magSf_ = patch.magSf();
+        area_ = gSum(magSf_);
         const vectorField nf(patch.nf());
         const surfaceVectorField& Sf = mesh.Sf();
         forAll(inner_, i)
@@ -50,8 +52,7 @@ public:
             const label P = inner_[i], Q = next_[i];
             total += magSf_[i]*(Q >= 0 ? 1.5*p[P] - 0.5*p[Q] : p[P]);
         }
-        const scalar area = gSum(magSf_);
-        return area > 0 ? returnReduce(total, sumOp<scalar>())/area : 0;
+        return area_ > 0 ? returnReduce(total, sumOp<scalar>())/area_ : 0;
     }
 };
 
