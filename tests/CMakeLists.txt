@@ -129,6 +129,12 @@ cpm_error_test(group_not_all "fix cpm: must act on group 'all'"
   --set RUN_STEPS=0)
 cpm_error_test(coupled_without_arrays "fix cpm: 'gas coupled' needs the per-atom scalar 'Ksl'"
   --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ gas\ coupled)
+# an infinite force on every atom (the walls put them back at x = xhi - r, with
+# infinite velocities): the run stops at the first step, before the collision
+# update uses the non-finite cell statistics
+cpm_error_test(non_finite_force "fix cpm: non-finite cell statistics in 16 cell(s), the first is cell 3, at step 1"
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8 --set EXTRA_BEFORE=variable\ fx\ atom\ 1e308*1e308
+  --set EXTRA_AFTER=fix\ bad\ all\ addforce\ v_fx\ 0\ 0 --set RUN_STEPS=5)
 
 # ---- OpenFOAM application with LIGGGHTS in-process ------------------------
 if(TARGET cpmCouplingCheck)

@@ -126,8 +126,12 @@ void finaliseCellStatistics(const Grid& grid, const double* sums, const Statisti
   using namespace cellsum;
   const double invCellVolume = 1.0 / grid.cellVolume();
   const double minEdge = grid.minSpacing();
+  out.nonFiniteCells = 0;
   for (std::size_t c = 0; c < grid.numCells(); ++c) {
     const double* sum = sums + c * kCellSumStride;
+    double total = 0.0;   // NaN and Inf survive the sum
+    for (int k = 0; k < kCellSumStride; ++k) total += sum[k];
+    if (!std::isfinite(total) && out.nonFiniteCells++ == 0) out.firstNonFiniteCell = c;
     out.epsS[c] = sum[kMappedVolume] * invCellVolume;   // eq. 18
     const double mappedMass = sum[kMappedMass];
     out.bulkDensity[c] = mappedMass * invCellVolume;

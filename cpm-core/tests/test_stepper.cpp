@@ -94,6 +94,23 @@ TEST(Stepper, ReorderingBetweenPhases) {
   EXPECT_LT(worst, 1e-12);
 }
 
+TEST(Stepper, CountsCellsWithNonFiniteSums) {
+  // A NaN position is clamped into the grid by the stencil, so eps_s and U_s
+  // stay finite; the raw sums (mass times position) are not.
+  const Grid g = test::table3Grid();
+  test::Particles p = packedBed(g, 500, 0.05, 11);
+  Stepper s(g, StepperOptions{});
+  s.beginStep(p.view(), gravityOnly());
+  s.accumulate(p.view());
+  s.finalise();
+  EXPECT_EQ(s.cells().nonFiniteCells, 0u);
+  p.x[3 * 7] = std::nan("");
+  s.accumulate(p.view());
+  s.finalise();
+  EXPECT_GT(s.cells().nonFiniteCells, 0u);
+  EXPECT_TRUE(std::isfinite(s.cells().epsS[s.cells().firstNonFiniteCell]));
+}
+
 TEST(Stepper, SummingCellSumsOfTwoRanksEqualsOneRank) {
   // What fix cpm does with MPI_Allreduce between accumulate() and finalise().
   const Grid g = test::table3Grid();

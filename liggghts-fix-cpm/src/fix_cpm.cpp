@@ -193,6 +193,7 @@ void FixCPM::final_integrate()
   stepper_->accumulate(p);          // section 4/5 (a): sums of the local atoms
   sumCellStatisticsOverRanks();     // cells cut by a processor boundary
   stepper_->finalise();             // sections 5 (b), 6, 7 cell fields
+  stopIfCellSumsNotFinite();        // before any particle is updated from them
   const cpm::StepReport report = stepper_->endStep(p, particleForcing());
   updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
   writeCellFieldsIfDue();
@@ -207,6 +208,19 @@ void FixCPM::sumCellStatisticsOverRanks()
                 MPI_SUM, world);
 }
 
+// The sums are the same on every rank after the reduction: a collective error.
+void FixCPM::stopIfCellSumsNotFinite()
+{
+  const cpm::CellFields &cells = stepper_->cells();
+  if (cells.nonFiniteCells == 0) return;
+  char msg[256];
+  snprintf(msg, sizeof msg,
+           "fix cpm: non-finite cell statistics in %zu cell(s), the first is cell %zu, at step " BIGINT_FORMAT
+           " (a particle position or velocity is NaN/Inf: check the forces and the time step)",
+           cells.nonFiniteCells, cells.firstNonFiniteCell, update->ntimestep);
+  error->all(FLERR, msg);
+}
+
 void FixCPM::updateGlobalOutput(long limited, long walls)
 {
   // The cell fields are global (summed over ranks): every rank gets the same.
@@ -214,15 +228,6 @@ void FixCPM::updateGlobalOutput(long limited, long walls)
   double maxEps = 0.0, massTheta = 0.0, mass = 0.0;
   for (std::size_t c = 0; c < cells.numCells(); ++c) {
     const double eps = cells.epsS[c];
-    if (!std::isfinite(eps) || !std::isfinite(cells.solidsVelocity[3 * c]) ||
-        !std::isfinite(cells.solidsVelocity[3 * c + 1]) || !std::isfinite(cells.solidsVelocity[3 * c + 2])) {
-      char msg[256];
-      snprintf(msg, sizeof msg,
-               "fix cpm: non-finite solids fraction or velocity in cell %zu at step " BIGINT_FORMAT
-               " (a particle position or velocity is NaN/Inf: check the forces and the time step)",
-               c, update->ntimestep);
-      error->all(FLERR, msg);
-    }
     maxEps = std::max(maxEps, eps);
     massTheta += cells.mass[c] * cells.theta[c];
     mass += cells.mass[c];

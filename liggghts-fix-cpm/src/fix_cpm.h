@@ -72,6 +72,7 @@ class FixCPM : public Fix {
   cpm::ParticleArrays particleArrays() const;
   cpm::ParticleForcing particleForcing();
   void sumCellStatisticsOverRanks();
+  void stopIfCellSumsNotFinite();
   void updateGlobalOutput(long limited, long walls);
   void writeCellFieldsIfDue();
 };

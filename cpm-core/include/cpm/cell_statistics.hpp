@@ -105,6 +105,11 @@ struct CellFields {
   std::vector<double> viscousStress;     // tau = 2 eps_s mu_s S (9), tension positive
   // Section 7b: Gauss-theorem viscous cell force F_c (3)
   std::vector<double> viscousForce;
+  // From finaliseCellStatistics: cells whose raw sums hold a NaN or Inf (a
+  // particle with a non-finite position, velocity or mass in the stencil),
+  // and the first of them.
+  std::size_t nonFiniteCells = 0;
+  std::size_t firstNonFiniteCell = 0;
 };
 
 void clearCellSums(double* sums, std::size_t numCells);
