@@ -37,7 +37,9 @@ Vec3 Grid::cellCentre(std::size_t c) const {
 }
 
 int Grid::cellCoordinate(int axis, double x) const {
-  const double s = (x - lo_[axis]) / h_[axis];
+  // The same expression as the stencils' (axisStencil below): a point within
+  // an ulp of a face lands in the same cell on both sides of the coupling.
+  const double s = (x - lo_[axis]) * invH_[axis];
   if (!(s > 0.0)) return 0;   // also a NaN
   return s >= n_[axis] ? n_[axis] - 1 : static_cast<int>(s);
 }

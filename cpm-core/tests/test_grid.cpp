@@ -198,3 +198,22 @@ TEST(Interpolation, FaceVectorOfALinearFieldGradientIsExactInside) {
 
 }  // namespace
 }  // namespace cpm
+
+namespace cpm {
+namespace {
+TEST(Grid, CellOfAgreesWithTheStencilsHomeCellNextToFaces) {
+  // (x - lo) / h and (x - lo) * (1/h) round differently within ulps of a face.
+  const Grid g = test::table3Grid();
+  int disagreements = 0;
+  for (int k = 1; k < g.cells(2); ++k) {
+    double z = g.lo(2) + k * g.spacing(2);
+    for (int u = 0; u < 4; ++u) z = std::nextafter(z, 0.0);
+    for (int u = 0; u < 8; ++u, z = std::nextafter(z, 1.0)) {
+      const double p[3] = {0.5 * g.hi(0), 0.5 * g.hi(1), z};
+      disagreements += g.cellOf(p) != std::size_t(computeStencil(g, p).homeCell);
+    }
+  }
+  EXPECT_EQ(disagreements, 0);
+}
+}  // namespace
+}  // namespace cpm
