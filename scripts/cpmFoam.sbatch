@@ -8,9 +8,20 @@
 #SBATCH --time=24:00:00
 #SBATCH --output=cpmFoam.%j.out
 set -euo pipefail
-CFDCPM_ROOT=${CFDCPM_ROOT:-$(cd "$(dirname "$(readlink -f "$0")")/.." && pwd)}
+cd "${SLURM_SUBMIT_DIR:-$PWD}"
+if [ -z "${CFDCPM_ROOT:-}" ]; then
+  # sbatch runs a spooled copy of this file, so $0 is not in the checkout:
+  # ask Slurm for the submitted path (relative to the submit directory)
+  script=$0
+  if [ -n "${SLURM_JOB_ID:-}" ] && command -v scontrol > /dev/null; then
+    script=$(scontrol show job "$SLURM_JOB_ID" | sed -n 's/^ *Command=\([^ ]*\).*/\1/p')
+  fi
+  CFDCPM_ROOT=$(cd "$(dirname "$(readlink -f "$script")")/.." && pwd)
+fi
+[ -x "$CFDCPM_ROOT/build/bin/cpmFoam" ] || {
+  echo "cpmFoam.sbatch: no build/bin/cpmFoam under $CFDCPM_ROOT; set CFDCPM_ROOT to the CFD-CPM checkout"
+  exit 1; }
 export PATH="$CFDCPM_ROOT/build/bin:$PATH" CFDCPM_CASES_COMMON="$CFDCPM_ROOT/cases/common"
 # a full OpenFOAM installation: source its bashrc here instead
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-cd "${SLURM_SUBMIT_DIR:-$PWD}"
 ./Allrun "$@" --np "${SLURM_NTASKS:-1}"

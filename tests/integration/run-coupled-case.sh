@@ -26,7 +26,7 @@ for kv in "$@"; do
             fi ;;
     edit) ( cd .. && sed -i "${value#*:}" "${value%%:*}" ) ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
-    mode) sed -i "s|^particleMode .*|particleMode        $value;|" constant/couplingProperties ;;
+    mode) sed -i "s|^\(particleMode *\)[^;]*;|\1$value;|" constant/couplingProperties ;;
     modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;
     *) if grep -q "^$key " constant/caseParameters; then
          sed -i "s|^$key .*|$key $value;|" constant/caseParameters
