@@ -48,38 +48,36 @@ def mean_dp(path, t0):
     return sum(r[1] for r in rows) / len(rows), len(rows)
 
 
+def check_relative(what, rel, rtol):
+    """Prints the comparison and fails when rel > rtol."""
+    print(f"{what}: relative difference {rel:.3%}")
+    if rel > rtol:
+        fail(f"{rel:.3%} > {rtol:.1%}")
+    print("check_coupled.py: OK")
+
+
 def ergun(args):
     es, ef = args.eps_s, 1 - args.eps_s
     per_length = (150 * es ** 2 * args.mu * args.U / (ef ** 3 * args.d ** 2)
                   + 1.75 * args.rho * es * args.U ** 2 / (ef ** 3 * args.d))
     expected = per_length * args.L
     got = read_dp(args.dp)[-1][1]
-    rel = abs(got - expected) / expected
-    print(f"pressure drop {got:.5g} Pa vs Ergun {expected:.5g} Pa (U = {args.U} m/s): relative difference {rel:.3%}")
-    if rel > args.rtol:
-        fail(f"{rel:.3%} > {args.rtol:.1%}")
-    print("check_coupled.py: OK")
+    check_relative(f"pressure drop {got:.5g} Pa vs Ergun {expected:.5g} Pa (U = {args.U} m/s)",
+                   abs(got - expected) / expected, args.rtol)
 
 
 def weight(args):
     dp, n = mean_dp(args.dp, args.t0)
     expected = args.mass * G / args.area
-    rel = abs(dp - expected) / expected
-    print(f"time-averaged pressure drop {dp:.5g} Pa over {n} steps vs bed weight/area {expected:.5g} Pa: "
-          f"relative difference {rel:.3%}")
-    if rel > args.rtol:
-        fail(f"{rel:.3%} > {args.rtol:.1%}")
-    print("check_coupled.py: OK")
+    check_relative(f"time-averaged pressure drop {dp:.5g} Pa over {n} steps vs bed weight/area {expected:.5g} Pa",
+                   abs(dp - expected) / expected, args.rtol)
 
 
 def compare(args):
     a, na = mean_dp(args.dp, args.t0)
     b, nb = mean_dp(args.other, args.t0)
-    rel = abs(a - b) / max(abs(a), abs(b))
-    print(f"time-averaged pressure drops {a:.5g} Pa and {b:.5g} Pa: relative difference {rel:.3%}")
-    if rel > args.rtol:
-        fail(f"{rel:.3%} > {args.rtol:.1%}")
-    print("check_coupled.py: OK")
+    check_relative(f"time-averaged pressure drops {a:.5g} Pa and {b:.5g} Pa", abs(a - b) / max(abs(a), abs(b)),
+                   args.rtol)
 
 
 def count(args):
@@ -110,11 +108,8 @@ def terminal_velocity(d, rho_p, rho, mu):
 def terminal(args):
     expected = terminal_velocity(args.d, args.rho_p, args.rho, args.mu)
     got = abs(thermo_column(args.log, args.column, args.first_step)[-1])
-    rel = abs(got - expected) / expected
-    print(f"settling velocity {got:.5g} m/s vs terminal velocity {expected:.5g} m/s: relative difference {rel:.3%}")
-    if rel > args.rtol:
-        fail(f"{rel:.3%} > {args.rtol:.1%}")
-    print("check_coupled.py: OK")
+    check_relative(f"settling velocity {got:.5g} m/s vs terminal velocity {expected:.5g} m/s",
+                   abs(got - expected) / expected, args.rtol)
 
 
 def continuity(args):
