@@ -158,18 +158,6 @@ void viscousCellForces(const Grid& grid, const double* tau, const double* epsS, 
       }
 }
 
-Vec3 viscousParticleForce(const Grid& grid, const ParticleStencil& s, double particleVolume, const double* epsS,
-                          const double* cellForce) {
-  Vec3 f = Vec3::Zero();
-  const double invCellVolume = 1.0 / grid.cellVolume();
-  forEachCorner(grid, s, [&](std::size_t c, double w) {
-    if (!(w > 0.0)) return;   // w > 0 implies eps_s,c > 0
-    const double share = w * particleVolume * invCellVolume / epsS[c];   // eq. 29: w_ic V_i / (eps_s,c V_cell)
-    f += share * Eigen::Map<const Vec3>(cellForce + 3 * c);
-  });
-  return f;
-}
-
 void CollisionFieldStorage::pack(const Grid& grid, const CellFields& cells, const FaceVectorField& pressureGradient,
                                  const FaceVectorField& epsGradient) {
   cell.resize(kCollisionCellStride * grid.numCells());

@@ -6,17 +6,9 @@
 
 namespace cpm {
 
-void interpolateComponents(const Grid& grid, const ParticleStencil& s, const double* field, int ncomp, double* out) {
-  std::fill(out, out + ncomp, 0.0);
-  forEachCorner(grid, s, [&](std::size_t c, double w) {   // section 4, trilinear
-    const double* v = field + c * ncomp;
-    for (int k = 0; k < ncomp; ++k) out[k] += w * v[k];
-  });
-}
-
 double interpolateScalar(const Grid& grid, const ParticleStencil& s, const double* field) {
-  double value = 0.0;
-  forEachCorner(grid, s, [&](std::size_t c, double w) { value += w * field[c]; });   // section 4
+  double value;
+  interpolateFixed<1>(grid, s, field, &value);   // section 4
   return value;
 }
 

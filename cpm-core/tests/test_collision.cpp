@@ -189,7 +189,24 @@ TEST(ViscousForce, ParticleForcesSumToCellForces) {
     cellSum += cellForce(f, c);
     scale += cellForce(f, c).norm();
   }
-  for (std::size_t i = 0; i < p.size(); ++i) particleSum += viscousParticleForce(g, st[i], volume[i], eps.data(), f.data());
+  // through the path the stepper runs: the packed fields and collisionUpdate,
+  // F_i = m_i du_II / dt (eq. 30)
+  CellFields cells(g.numCells());
+  cells.epsS = eps;
+  cells.viscousForce = f;
+  FaceVectorField noGradient;
+  noGradient.resize(g);
+  CollisionFieldStorage packed;
+  packed.pack(g, cells, noGradient, noGradient);
+  CollisionOptions viscousOnly;
+  viscousOnly.pressurePart = false;
+  const double dt = 2e-4;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double mass = 2526.0 * volume[i];
+    const ParticleCollision c =
+        collisionUpdate(g, st[i], packed.view(), Vec3::Zero(), mass, volume[i], dt, viscousOnly);
+    particleSum += mass / dt * c.viscousChange;
+  }
   EXPECT_GT(scale, 0.0);
   EXPECT_LT((particleSum - cellSum).norm(), 1e-12 * scale);
 }

@@ -97,14 +97,10 @@ std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNum
 void viscousCellForces(const Grid& grid, const double* viscousStress, const double* epsS, WallFaceStress wallStress,
                        double* force);
 
-// Section 7b, eq. 29: F_i = sum_c w_ic V_i / (eps_s,c V_cell) F_c, so that
-// sum_i F_i = sum_c F_c.
-Vec3 viscousParticleForce(const Grid& grid, const ParticleStencil& s, double particleVolume, const double* epsS,
-                          const double* cellForce);
-
 // Everything the per-particle update reads, packed so that one pass over the
 // 8 corners (and one per face axis) fetches it all:
-//  cell[7c .. 7c+6]   = eps_s, U_s (3), F_c / (eps_s,c V_cell) (3)   (eq. 29 per unit particle volume)
+//  cell[7c .. 7c+6]   = eps_s, U_s (3), F_c / (eps_s,c V_cell) (3)   (eq. 29 per unit particle volume:
+//                       F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell), so that sum_i F_i = sum_c F_c)
 //  face[a][2f, 2f+1]  = d p_s / d x_a, d eps_s / d x_a on face f of axis a
 constexpr int kCollisionCellStride = 7;
 constexpr int kCollisionFaceStride = 2;

@@ -11,8 +11,7 @@ namespace cpm {
 
 // Interpolation, section 4: trilinear from the 8 surrounding cell centres,
 // wall-side (zero-gradient) values within half a cell of a wall.
-// field holds ncomp values per cell (c*ncomp .. c*ncomp+ncomp-1); out gets ncomp.
-void interpolateComponents(const Grid& grid, const ParticleStencil& s, const double* field, int ncomp, double* out);
+// interpolateFixed<N>: field holds N values per cell (c*N .. c*N+N-1); out gets N.
 double interpolateScalar(const Grid& grid, const ParticleStencil& s, const double* field);
 Vec3 interpolateVec3(const Grid& grid, const ParticleStencil& s, const double* field);
 
