@@ -89,8 +89,10 @@ void FixCPM::useCellSizeForAtomSorting()
   double minCell = 1e300;
   for (int d = 0; d < 3; ++d)
     minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
-  std::string freq = std::to_string(atom->sortfreq), bin = std::to_string(minCell);
-  char *sortArgs[] = {const_cast<char *>("sort"), &freq[0], &bin[0]};
+  char freq[32], bin[32];   // %.17g: std::to_string's %f would print a sub-micron cell as 0
+  snprintf(freq, sizeof freq, "%d", atom->sortfreq);
+  snprintf(bin, sizeof bin, "%.17g", minCell);
+  char *sortArgs[] = {const_cast<char *>("sort"), freq, bin};
   atom->modify_params(3, sortArgs);
 }
 
