@@ -16,5 +16,5 @@ UEqn.relax();
 
 if (piso.momentumPredictor())
 {
-    solve(UEqn == -pressureWeight*fvc::grad(p));
+    solve(UEqn == -pressureWeight*gradp);
 }

@@ -67,12 +67,16 @@ int main(int argc, char *argv[])
                      << ") [Pa], area averages extrapolated to the faces; particles" << nl;
         }
 
+        // grad p (kinematic) of the latest p: set by each pressure corrector and
+        // used by the next step's push to the particles and momentum predictor
+        volVectorField gradp("gradp", fvc::grad(p));
+
         Info<< "\nStarting time loop\n" << endl;
         while (runTime.loop())
         {
             Info<< "Time = " << runTime.timeName() << nl << endl;
 
-            cloud.evolve(U, p, voidfraction, Us, Ksl, KslUs);
+            cloud.evolve(U, gradp, voidfraction, Us, Ksl, KslUs);
             // eps_f in front of grad p and tau_f: Model A eps_f, Model B 1
             volScalarField pressureWeight("pressureWeight", voidfraction);
             if (!modelA) pressureWeight == dimensionedScalar("one", dimless, 1.0);

@@ -24,6 +24,7 @@
         }
     }
 
-    U = HbyA - rAU*pressureWeight*fvc::grad(p);
+    gradp = fvc::grad(p);
+    U = HbyA - rAU*pressureWeight*gradp;
     U.correctBoundaryConditions();
 }

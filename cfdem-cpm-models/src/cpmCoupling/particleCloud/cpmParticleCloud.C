@@ -103,12 +103,12 @@ void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
 void Foam::cpmParticleCloud::pushToParticles
 (
     const volVectorField& U,
-    const volScalarField& p,
+    const volVectorField& gradp,
     const volScalarField& voidfraction
 )
 {
-    // p is kinematic (p/rho_f), as in OpenFOAM's incompressible solvers
-    const volVectorField gradP(fluid_.density*fvc::grad(p));
+    // grad p is kinematic (p/rho_f), as in OpenFOAM's incompressible solvers
+    const scalar rho = fluid_.density;
     std::vector<double> local(kGas*mesh_.nCells());
     forAll(U, celli)
     {
@@ -116,7 +116,7 @@ void Foam::cpmParticleCloud::pushToParticles
         for (direction d = 0; d < 3; ++d)
         {
             v[d] = U[celli][d];
-            v[3 + d] = gradP[celli][d];
+            v[3 + d] = rho*gradp[celli][d];
         }
         v[6] = voidfraction[celli];
     }
@@ -238,7 +238,7 @@ void Foam::cpmParticleCloud::initialise
 void Foam::cpmParticleCloud::evolve
 (
     const volVectorField& U,
-    const volScalarField& p,
+    const volVectorField& gradp,
     volScalarField& voidfraction,
     volVectorField& Us,
     volScalarField& Ksl,
@@ -251,7 +251,7 @@ void Foam::cpmParticleCloud::evolve
         return std::chrono::duration<double>(b - a).count();
     };
     const auto t0 = clock::now();
-    pushToParticles(U, p, voidfraction);
+    pushToParticles(U, gradp, voidfraction);
     const auto t1 = clock::now();
     exchange_->run(particleSteps_);
     const auto t2 = clock::now();

@@ -60,7 +60,7 @@ private:
     scalar simStart_;
 
     void checkCpmGridIsMesh() const;
-    void pushToParticles(const volVectorField& U, const volScalarField& p, const volScalarField& voidfraction);
+    void pushToParticles(const volVectorField& U, const volVectorField& gradp, const volScalarField& voidfraction);
     void mapToGrid
     (
         volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
@@ -78,10 +78,11 @@ public:
     //- Maps the particles as they are (before the first step)
     void initialise(volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs);
 
-    //- One coupling step (see above). U interstitial, p kinematic.
+    //- One coupling step (see above). U interstitial, grad p kinematic
+    //  (of the p the solver has just corrected)
     void evolve
     (
-        const volVectorField& U, const volScalarField& p,
+        const volVectorField& U, const volVectorField& gradp,
         volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
     );
 
