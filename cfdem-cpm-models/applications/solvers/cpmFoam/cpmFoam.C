@@ -64,7 +64,8 @@ int main(int argc, char *argv[])
             mkDir(dir);
             dpFile.reset(new OFstream(dir/"pressureDrop.dat"));
             dpFile() << "# time  p(" << dpPatches[0] << ") - p(" << dpPatches[1]
-                     << ") [Pa], area averages extrapolated to the faces; particles" << nl;
+                     << ") [Pa], area averages extrapolated to the faces; the same from the"
+                     << " patch values that grad p sees [Pa]; particles" << nl;
         }
 
         // grad p (kinematic) of the latest p: set by each pressure corrector and
@@ -97,9 +98,11 @@ int main(int argc, char *argv[])
             if (patchA >= 0 && patchB >= 0)
             {
                 const scalar dp = rho.value()*(pressureA(p) - pressureB(p));
+                const scalar dpPatchValues = rho.value()*(pressureA.boundaryAverage(p) - pressureB.boundaryAverage(p));
                 if (dpFile.valid())
                 {
-                    dpFile() << runTime.value() << " " << dp << " " << cloud.totalParticles() << endl;
+                    dpFile() << runTime.value() << " " << dp << " " << dpPatchValues << " "
+                             << cloud.totalParticles() << endl;
                 }
             }
 

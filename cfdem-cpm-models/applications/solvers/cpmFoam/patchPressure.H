@@ -4,6 +4,10 @@
 // here each face gets 1.5 p_P - 0.5 p_Q from its cell P and the next cell Q
 // inward along the face normal (exact for a linear p on a uniform mesh).
 // The cells P and Q are found once; evaluating is a loop over the faces.
+// boundaryAverage() is the area average of the patch values themselves (p_P on
+// a zero-gradient inlet, 0 on the fixed outlet): Gauss grad p sees those, so
+// their difference times the area is the pressure force the discrete momentum
+// balance of gas and particles together gets (docs/cpmFoam.md, "Output").
 namespace Foam
 {
 
@@ -12,10 +16,12 @@ class patchPressureProbe
     labelList inner_, next_;   // P and Q of each face (Q = -1: none, use p_P)
     scalarField magSf_;
     scalar area_ = 0;          // patch area over all ranks, found once
+    label patchi_ = -1;
 
 public:
     patchPressureProbe(const fvMesh& mesh, label patchi)
     {
+        patchi_ = patchi;
         if (patchi < 0) return;   // the same on every rank: area_ is 0 everywhere
         const fvPatch& patch = mesh.boundary()[patchi];
         inner_ = patch.faceCells();
@@ -53,6 +59,14 @@ public:
             total += magSf_[i]*(Q >= 0 ? 1.5*p[P] - 0.5*p[Q] : p[P]);
         }
         return area_ > 0 ? returnReduce(total, sumOp<scalar>())/area_ : 0;
+    }
+
+    //- Area average of the patch values of p (all ranks)
+    scalar boundaryAverage(const volScalarField& p) const
+    {
+        if (patchi_ < 0 || area_ <= 0) return 0;
+        const scalar total = sum(magSf_*p.boundaryField()[patchi_]);
+        return returnReduce(total, sumOp<scalar>())/area_;
     }
 };
 
