@@ -10,7 +10,7 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin
   libeigen3-dev libgtest-dev
   libvtk9-dev libjpeg-dev zlib1g-dev
-  openfoam libopenfoam
+  openfoam libopenfoam openfoam-examples
   python3-numpy python3-matplotlib
 )
 

@@ -1,0 +1,164 @@
+"""The spec's section 11 metrics of one run, each over a window with an error
+bar (statistics.py says which estimator). The result is a plain dict that is
+written as JSON (metrics/<part>.json, and validation/reference/ for DEM).
+"""
+import numpy as np
+
+from . import bed, bubbles, statistics
+from .readers import ValidationInputError
+
+G = 9.81
+
+
+def _scalar(value, error=float("nan"), unit="", method=""):
+    return {"value": float(value), "error": float(error), "unit": unit, "method": method}
+
+
+def _finite_list(a):
+    return [None if not np.isfinite(x) else float(x) for x in np.ravel(a)]
+
+
+def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label="", snapshots=()):
+    """Metrics of a run from its particle frames (readers.Frame, every written
+    time of the run), its pressure-drop series `pressure` = (t, dp, dp_patch or
+    None) and its wall time per simulated second."""
+    t0, t1 = window
+    frames = [f for f in frames if t0 - 1e-9 <= f.time <= t1 + 1e-9]
+    if len(frames) < 2:
+        raise ValidationInputError(f"{label}: {len(frames)} particle frame(s) in the window {t0}-{t1} s "
+                                   "(is the run long enough?)")
+    box = bed.Box(case.box)
+    cells = np.array(case.cells)
+    times = np.array([f.time for f in frames])
+    n = len(frames)
+    dt_frames = float(np.median(np.diff(times)))
+    first = frames[0]
+    mass = float(np.sum(bed.particle_volume(first))) * case.rho_p
+    area = case.box[0] * case.box[1]
+    out = {"label": label, "window": [t0, t1], "frames": n, "frame_interval": dt_frames,
+           "particles": float(np.sum(first.weight)), "weight_per_area": mass * G / area, "scalars": {},
+           "profiles": {}, "maps": {}, "series": {}}
+    S = out["scalars"]
+
+    # ---- cells: eps_s maps, max, over-packing ---------------------------------
+    eps_cells = np.array([bed.cell_solids_fraction(f, box, cells) for f in frames])   # (n, nx, ny, nz)
+    depth_avg = eps_cells.mean(axis=1)                                               # (n, ny, nz)
+    out["maps"]["eps_s_mean"] = depth_avg.mean(axis=0).tolist()
+    out["maps"]["eps_s_std"] = depth_avg.std(axis=0).tolist()
+    out["maps"]["cell_size"] = [case.box[1] / cells[1], case.box[2] / cells[2]]
+    cell_max = eps_cells.reshape(n, -1).max(axis=1)
+    S["eps_s_max"] = _scalar(cell_max.max(), unit="-", method="max over cells and frames")
+    S["cells_above_eps_max"] = _scalar(np.sum(eps_cells > case.eps_max), unit="cell-frames",
+                                       method=f"count of cells above eps_max = {case.eps_max}, all frames")
+    S["frames_above_eps_max_tol"] = _scalar(np.sum(cell_max > case.eps_max + 0.01), unit="frames",
+                                            method=f"frames with a cell above eps_max + 0.01, of {n}")
+
+    # ---- eps_s(z) and the bed height ------------------------------------------
+    prof = [bed.slab_solids_fraction(f, box, case.profile_dz) for f in frames]
+    z = prof[0][1]
+    slabs = np.array([p[0] for p in prof])                  # (n, nz_slabs)
+    mean_err = [statistics.mean_with_error(slabs[:, k]) for k in range(slabs.shape[1])]
+    out["profiles"]["eps_s_z"] = {"z": z.tolist(), "value": [m[0] for m in mean_err],
+                                  "error": _finite_list([m[1] for m in mean_err])}
+    h_mean, h_err, _ = statistics.block_estimate(lambda s: bed.bed_height(slabs[s].mean(axis=0), z), n, blocks)
+    S["bed_height_mean"] = _scalar(bed.bed_height(slabs.mean(axis=0), z), h_err, "m",
+                                   "largest gradient of the time-averaged porosity profile; blocks")
+    heights = np.array([bed.bed_height(slabs[i], z) for i in range(n)])
+    out["series"]["bed_height"] = {"t": times.tolist(), "value": heights.tolist()}
+    m, e, tau = statistics.mean_with_error(heights)
+    S["bed_height_series_mean"] = _scalar(m, e, "m", f"mean of the instantaneous heights; tau_int {tau:.1f} frames")
+    _, std_err, _ = statistics.block_estimate(lambda s: heights[s].std(ddof=1), n, blocks)
+    S["bed_height_std"] = _scalar(heights.std(ddof=1), std_err, "m", "std of the instantaneous heights; blocks")
+    _, f_err, _ = statistics.block_estimate(lambda s: statistics.dominant_frequency(heights[s], dt_frames), n, blocks)
+    S["bed_height_frequency"] = _scalar(statistics.dominant_frequency(heights, dt_frames), f_err, "Hz",
+                                        "periodogram peak above 0.2 Hz; blocks")
+
+    # ---- velocity profiles across the width -------------------------------------
+    ny = int(cells[1])
+    dz_cell = case.box[2] / cells[2]
+    y_mid = ((np.arange(ny) + 0.5) * case.box[1] / ny).tolist()
+    for height in case.velocity_heights:
+        sums = np.array([bed.velocity_profile_sums(f, box, height, dz_cell, ny) for f in frames])   # (n, 2, ny)
+
+        def ratio(s, sums=sums):
+            c, v = sums[s, 0].sum(axis=0), sums[s, 1].sum(axis=0)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                return np.where(c > 0, v / c, np.nan)
+
+        _, err, _ = statistics.block_estimate(ratio, n, blocks)
+        out["profiles"][f"vz_{height * 100:g}cm"] = {"y": y_mid, "value": _finite_list(ratio(slice(0, n))),
+                                                    "error": _finite_list(err), "height": height}
+
+    # ---- bubbles ------------------------------------------------------------------
+    dy, dz = case.box[1] / cells[1], case.box[2] / cells[2]
+    per_frame = [bubbles.find_bubbles(1.0 - depth_avg[i], dy, dz) for i in range(n)]
+    all_b = [b for fb in per_frame for b in fb]
+    d_all = np.array([b.diameter for b in all_b])
+
+    def mean_diameter(s):
+        d = [b.diameter for fb in per_frame[s] for b in fb]
+        return np.mean(d) if d else np.nan
+
+    _, d_err, _ = statistics.block_estimate(mean_diameter, n, blocks)
+    S["bubble_diameter_mean"] = _scalar(d_all.mean() if len(d_all) else np.nan, d_err, "m",
+                                        "area-equivalent, cells with eps_f > 0.8; blocks")
+    counts = np.array([len(fb) for fb in per_frame], float)
+    m, e, _ = statistics.mean_with_error(counts)
+    S["bubbles_per_frame"] = _scalar(m, e, "-", "bubbles per written time")
+    edges = np.arange(0.0, case.box[2] + case.bubble_bin, case.bubble_bin)
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    hb = np.array([b.height for b in all_b])
+    which = np.digitize(hb, edges) - 1 if len(hb) else np.array([], int)
+
+    def d_vs_h(s):
+        bs = [b for fb in per_frame[s] for b in fb]
+        h = np.array([b.height for b in bs])
+        d = np.array([b.diameter for b in bs])
+        k = np.digitize(h, edges) - 1 if len(h) else np.array([], int)
+        return [d[k == i].mean() if np.any(k == i) else np.nan for i in range(len(centres))]
+
+    _, dvh_err, _ = statistics.block_estimate(d_vs_h, n, blocks)
+    excess = case.u_inlet - case.u_mf
+    out["profiles"]["bubble_diameter_vs_height"] = {
+        "z": centres.tolist(), "value": _finite_list(d_vs_h(slice(0, n))), "error": _finite_list(dvh_err),
+        "count": [int(np.sum(which == i)) for i in range(len(centres))],
+        "darton": bubbles.darton_diameter(centres, excess).tolist(),
+        "werther": bubbles.werther_diameter(centres, excess).tolist()}
+    size_edges = np.arange(0.0, 0.105, 0.01)
+    out["profiles"]["bubble_size_histogram"] = {
+        "edges": size_edges.tolist(),
+        "per_frame": (np.histogram(d_all, size_edges)[0] / n).tolist() if len(d_all) else [0.0] * (len(size_edges) - 1)}
+
+    # ---- pressure drop --------------------------------------------------------------
+    if pressure is not None:
+        t, dp, dp_patch = pressure
+        sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+        if sel.sum() < 4:
+            raise ValidationInputError(f"{label}: {sel.sum()} pressure-drop rows in the window {t0}-{t1} s")
+        ts, x = t[sel], dp[sel]
+        step = float(np.median(np.diff(ts)))
+        m, e, tau = statistics.mean_with_error(x)
+        S["pressure_drop_mean"] = _scalar(m, e, "Pa", f"inlet face (extrapolated) - outlet; tau_int {tau * step:.3g} s")
+        S["pressure_drop_over_weight"] = _scalar(m / out["weight_per_area"], e / out["weight_per_area"], "-",
+                                                 "mean pressure drop / (W/A)")
+        nd = len(x)
+        _, e_std, _ = statistics.block_estimate(lambda s: x[s].std(ddof=1), nd, blocks)
+        S["pressure_drop_std"] = _scalar(x.std(ddof=1), e_std, "Pa", "blocks")
+        _, e_f, _ = statistics.block_estimate(lambda s: statistics.dominant_frequency(x[s], step, fmax=20.0), nd, blocks)
+        S["pressure_drop_frequency"] = _scalar(statistics.dominant_frequency(x, step, fmax=20.0), e_f, "Hz",
+                                               "periodogram peak in 0.2-20 Hz; blocks")
+        if dp_patch is not None:
+            m, e, _ = statistics.mean_with_error(dp_patch[sel])
+            S["pressure_drop_patch_mean"] = _scalar(m, e, "Pa", "from the patch values that grad p sees")
+        keep = max(1, int(round(0.01 / step)))   # the series at 100 Hz is enough for the plots
+        out["series"]["pressure_drop"] = {"t": ts[::keep].tolist(), "value": x[::keep].tolist()}
+    if wall_per_s is not None:
+        S["wall_per_simulated_s"] = _scalar(wall_per_s, unit="s/s", method="ClockTime over the window")
+
+    # ---- snapshots: the depth-averaged map at the snapshot times ---------------------
+    out["snapshots"] = {}
+    for ts_ in snapshots:
+        i = int(np.argmin(np.abs(times - ts_)))
+        if abs(times[i] - ts_) <= dt_frames:
+            out["snapshots"][f"{ts_:g}"] = {"time": float(times[i]), "eps_s": depth_avg[i].tolist()}
+    return out

@@ -1,0 +1,265 @@
+"""The comparison report: one table, the tolerance checks, the plots side by side.
+
+report.md in the output folder links plots/*.png; everything it shows comes
+from the metrics dicts (metrics.compute) of the columns, so a column read
+from validation/reference/ looks the same as a fresh run.
+"""
+import os
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt   # noqa: E402
+import numpy as np                # noqa: E402
+
+from . import compare             # noqa: E402
+
+ROWS = [
+    ("bed_height_mean", "mean bed height", 100, "cm"),
+    ("bed_height_std", "bed-height std", 100, "cm"),
+    ("bed_height_frequency", "bed-height frequency", 1, "Hz"),
+    ("bubble_diameter_mean", "mean bubble diameter", 100, "cm"),
+    ("bubbles_per_frame", "bubbles per written time", 1, ""),
+    ("pressure_drop_mean", "mean pressure drop", 1, "Pa"),
+    ("pressure_drop_over_weight", "mean pressure drop / (W/A)", 1, ""),
+    ("pressure_drop_patch_mean", "mean pressure drop, patch values", 1, "Pa"),
+    ("pressure_drop_std", "pressure-drop std", 1, "Pa"),
+    ("pressure_drop_frequency", "pressure-drop frequency", 1, "Hz"),
+    ("eps_s_max", "max cell eps_s", 1, ""),
+    ("cells_above_eps_max", "cell-frames above eps_max", 1, ""),
+    ("frames_above_eps_max_tol", "frames with a cell above eps_max + 0.01", 1, ""),
+    ("wall_per_simulated_s", "wall s per simulated s", 1, "s"),
+]
+
+
+def _fmt(entry, scale=1.0):
+    if entry is None:
+        return "-"
+    v, e = entry["value"] * scale, entry["error"] * scale
+    if not np.isfinite(v):
+        return "n/a"
+    digits = 3 if abs(v) < 10 else 0 if abs(v) >= 100 else 1
+    if abs(v) < 0.1 and v != 0:
+        digits = 4
+    s = f"{v:.{digits}f}"
+    if np.isfinite(e):
+        s += f" ± {e:.{max(digits, 1)}f}" if digits else f" ± {e:.0f}"
+    return s
+
+
+def _values(p):
+    return np.array([np.nan if v is None else v for v in p["value"]], float)
+
+
+def _errors(p):
+    return np.array([np.nan if v is None else v for v in p.get("error", [None] * len(p["value"]))], float)
+
+
+def plot_maps(columns, path):
+    fig, axes = plt.subplots(2, len(columns), figsize=(2.2 * len(columns) + 1, 7), squeeze=False)
+    for j, (name, m) in enumerate(columns):
+        mean = 1.0 - np.array(m["maps"]["eps_s_mean"])
+        std = np.array(m["maps"]["eps_s_std"])
+        dy, dz = m["maps"]["cell_size"]
+        ext = [0, dy * mean.shape[0] * 100, 0, dz * mean.shape[1] * 100]
+        a = axes[0, j].imshow(mean.T, origin="lower", extent=ext, vmin=0.35, vmax=1.0, cmap="viridis")
+        b = axes[1, j].imshow(std.T, origin="lower", extent=ext, vmin=0.0, vmax=0.25, cmap="magma")
+        axes[0, j].set_title(name, fontsize=9)
+        for ax in axes[:, j]:
+            ax.set_xlabel("y [cm]")
+        axes[0, j].set_ylabel("z [cm]")
+    fig.colorbar(a, ax=axes[0, :].tolist(), label="time-averaged porosity", shrink=0.8)
+    fig.colorbar(b, ax=axes[1, :].tolist(), label="std of the solids fraction", shrink=0.8)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def plot_profiles(columns, path):
+    fig, ax = plt.subplots(figsize=(5, 5))
+    for name, m in columns:
+        p = m["profiles"]["eps_s_z"]
+        z, v, e = np.array(p["z"]) * 100, _values(p), _errors(p)
+        ax.plot(v, z, label=name)
+        ax.fill_betweenx(z, v - e, v + e, alpha=0.25)
+    ax.set_xlabel("laterally averaged solids fraction")
+    ax.set_ylabel("z [cm]")
+    top = max(m["scalars"]["bed_height_mean"]["value"] for _, m in columns) * 100
+    ax.set_ylim(0, 1.6 * top)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def plot_velocity(columns, path):
+    keys = sorted({k for _, m in columns for k in m["profiles"] if k.startswith("vz_")},
+                  key=lambda k: columns[0][1]["profiles"].get(k, {"height": 0})["height"])
+    fig, axes = plt.subplots(1, len(keys), figsize=(5 * len(keys), 4), squeeze=False)
+    for ax, key in zip(axes[0], keys):
+        for name, m in columns:
+            if key not in m["profiles"]:
+                continue
+            p = m["profiles"][key]
+            y = np.array(p["y"]) * 100
+            ax.errorbar(y, _values(p), yerr=_errors(p), marker="o", ms=3, capsize=2, label=name)
+        ax.axhline(0, color="0.5", lw=0.8)
+        ax.set_title(f"time-averaged v_z at z = {key[3:]}")
+        ax.set_xlabel("y [cm]")
+        ax.set_ylabel("v_z [m/s]")
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def plot_bubbles(columns, path):
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    corr = None
+    for name, m in columns:
+        p = m["profiles"]["bubble_diameter_vs_height"]
+        z = np.array(p["z"]) * 100
+        axes[0].errorbar(z, _values(p) * 100, yerr=_errors(p) * 100, marker="o", ms=3, capsize=2, label=name)
+        axes[1].plot(z, np.array(p["count"]) / m["frames"], marker="o", ms=3, label=name)
+        h = m["profiles"]["bubble_size_histogram"]
+        centres = 0.5 * (np.array(h["edges"][:-1]) + np.array(h["edges"][1:])) * 100
+        axes[2].plot(centres, h["per_frame"], marker="o", ms=3, label=name)
+        corr = p
+    if corr is not None:
+        z = np.array(corr["z"]) * 100
+        axes[0].plot(z, np.array(corr["darton"]) * 100, "k--", label="Darton et al. (1977)")
+        axes[0].plot(z, np.array(corr["werther"]) * 100, "k:", label="Werther")
+    top = max(m["scalars"]["bed_height_mean"]["value"] for _, m in columns) * 100
+    axes[0].set_xlim(0, 1.2 * top)
+    axes[0].set_ylim(bottom=0)
+    axes[0].set(xlabel="height of the bubble centroid [cm]", ylabel="mean area-equivalent diameter [cm]")
+    axes[1].set(xlabel="height [cm]", ylabel="bubbles per written time per bin", xlim=(0, 1.2 * top))
+    axes[2].set(xlabel="bubble diameter [cm]", ylabel="bubbles per written time per bin")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def plot_series(columns, path, span=5.0):
+    fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    w = None
+    for name, m in columns:
+        s = m["series"]["bed_height"]
+        t = np.array(s["t"])
+        sel = t <= t[0] + span
+        line, = axes[0].plot(t[sel], np.array(s["value"])[sel] * 100, lw=1, label=name)
+        axes[0].axhline(m["scalars"]["bed_height_mean"]["value"] * 100, color=line.get_color(), ls="--", lw=0.8)
+        if "pressure_drop" in m["series"]:
+            p = m["series"]["pressure_drop"]
+            tp = np.array(p["t"])
+            sel = tp <= t[0] + span
+            axes[1].plot(tp[sel], np.array(p["value"])[sel], lw=0.7, label=name)
+        w = m["weight_per_area"]
+    if w:
+        axes[1].axhline(w, color="k", ls="--", lw=1, label=f"W/A = {w:.0f} Pa")
+    axes[0].set_ylabel("bed height [cm]")
+    axes[1].set_ylabel("pressure drop [Pa]")
+    axes[1].set_xlabel("time [s] (the first few seconds of each window)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, ncol=3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def plot_snapshots(snapshots, times, box, path):
+    """snapshots: [(name, {time: Frame or eps_s map})]; particles coloured by v_z,
+    or the depth-averaged solids fraction where only the map is kept."""
+    fig, axes = plt.subplots(len(times), len(snapshots), figsize=(2.0 * len(snapshots) + 1, 5.0 * len(times)),
+                             squeeze=False)
+    for j, (name, by_time) in enumerate(snapshots):
+        for i, t in enumerate(times):
+            ax = axes[i, j]
+            item = by_time.get(t)
+            if item is None:
+                ax.text(0.5, 0.5, "not written", ha="center", transform=ax.transAxes)
+            elif isinstance(item, dict):
+                eps = np.array(item["eps_s"])
+                ax.imshow(eps.T, origin="lower", extent=[0, box[1] * 100, 0, box[2] * 100], vmin=0, vmax=0.65,
+                          cmap="Greys")
+            else:
+                ax.scatter(item.position[:, 1] * 100, item.position[:, 2] * 100, s=0.3, c=item.velocity[:, 2],
+                           cmap="coolwarm", vmin=-0.5, vmax=0.5, linewidths=0)
+            ax.set_xlim(0, box[1] * 100)
+            ax.set_ylim(0, box[2] * 100 * 0.75)
+            ax.set_aspect("equal")
+            ax.set_title(f"{name}, t = {t:g} s", fontsize=8)
+            ax.tick_params(labelsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+
+
+def write(out_dir, case, columns, checks, precision, snapshots, notes):
+    """report.md and plots/ in out_dir. columns: [(name, metrics)]."""
+    plots = os.path.join(out_dir, "plots")
+    os.makedirs(plots, exist_ok=True)
+    plot_maps(columns, os.path.join(plots, "porosity-maps.png"))
+    plot_profiles(columns, os.path.join(plots, "solids-fraction-vs-height.png"))
+    plot_velocity(columns, os.path.join(plots, "velocity-profiles.png"))
+    plot_bubbles(columns, os.path.join(plots, "bubbles.png"))
+    plot_series(columns, os.path.join(plots, "bed-height-and-pressure.png"))
+    if snapshots:
+        plot_snapshots(snapshots, list(case.snapshots), case.box, os.path.join(plots, "snapshots.png"))
+    lines = [f"# Validation report: {case.name}", ""]
+    lines += notes + [""]
+    lines += ["## Metrics", "", "Each value is the time average over the column's window, ± its standard error "
+              "(docs/validation.md, \"Error bars\").", ""]
+    lines.append("| metric | " + " | ".join(name for name, _ in columns) + " |")
+    lines.append("|---|" + "---|" * len(columns))
+    lines.append("| window [s] | " + " | ".join(f"{m['window'][0]:g}-{m['window'][1]:g}" for _, m in columns) + " |")
+    for key, what, scale, unit in ROWS:
+        label = f"{what} [{unit}]" if unit else what
+        lines.append(f"| {label} | " + " | ".join(_fmt(m["scalars"].get(key), scale) for _, m in columns) + " |")
+    lines.append("| W/A [Pa] | " + " | ".join(f"{m['weight_per_area']:.0f}" for _, m in columns) + " |")
+    lines += ["", "## CPM-SS against DEM: the tolerances", ""]
+    if checks:
+        lines.append("| metric | CPM-SS | DEM | difference | error of the difference | tolerance | holds |")
+        lines.append("|---|---|---|---|---|---|---|")
+        for r in checks:
+            if r["kind"] == "rel":
+                diff = "-" if r["difference"] is None else f"{r['difference']:+.1%}"
+                err = "-" if r["error"] is None or not np.isfinite(r["error"]) else f"{r['error']:.1%}"
+                tol = f"{r['tolerance']:.0%}"
+            elif r["kind"] == "rms":
+                diff = f"{r['difference']:.3f} RMS ({r['note']})"
+                err = f"{r['error']:.3f}" if np.isfinite(r["error"]) else "-"
+                tol = f"{r['tolerance']:g} RMS"
+            else:
+                diff = f"{r['candidate']['value']:.3f} ({r['note']})"
+                err, tol = "-", f"<= {r['tolerance']:+g}"
+            held = "n/a" if r["ok"] is None else ("yes" if r["ok"] else "**no**")
+            a = _fmt(r["candidate"]) if r["candidate"] else "-"
+            b = _fmt(r["reference"]) if r["reference"] else "-"
+            lines.append(f"| {r['what']} | {a} | {b} | {diff} | {err} | {tol} | {held} |")
+        held = [r for r in checks if r["ok"]]
+        missed = [r for r in checks if r["ok"] is False]
+        lines += ["", f"**{len(held)} of {len(checks)} tolerances hold.**" +
+                  (" Missed: " + "; ".join(f"{r['what']}" for r in missed) + "." if missed else "")]
+    else:
+        lines.append("No CPM-SS and DEM columns to compare.")
+    if precision:
+        lines += ["", "## Precision of the DEM reference (error bar against half the tolerance)", "",
+                  "| metric | relative error (or RMS error) | half the tolerance | enough |", "|---|---|---|---|"]
+        for what, err, half, ok in precision:
+            lines.append(f"| {what} | {err:.3g} | {half:.3g} | {'yes' if ok else '**no**'} |")
+    lines += ["", "## Plots", "",
+              "![porosity maps](plots/porosity-maps.png)", "",
+              "![solids fraction against height](plots/solids-fraction-vs-height.png)", "",
+              "![velocity profiles](plots/velocity-profiles.png)", "",
+              "![bubbles](plots/bubbles.png)", "",
+              "![bed height and pressure drop](plots/bed-height-and-pressure.png)", ""]
+    if snapshots:
+        lines += ["![particle snapshots](plots/snapshots.png)", ""]
+    with open(os.path.join(out_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return os.path.join(out_dir, "report.md")

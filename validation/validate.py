@@ -1,0 +1,251 @@
+#!/usr/bin/python3
+"""The validation pipeline's driver (scripts/run-validation.sh runs the cases
+and then this). Needs numpy and matplotlib (Debian's python3-numpy and
+python3-matplotlib, for /usr/bin/python3).
+
+  validate.py report    --case C --runs DIR --out DIR [--window T0 T1] [--no-reference]
+      metrics of every complete part in --runs (cached in OUT/metrics/), DEM
+      from validation/reference/<case>/ where no DEM run is there, the report
+      OUT/report.md, and the tolerance checks of CPM-SS against DEM.
+      Exit status: 0 all tolerances hold, 3 some do not, 1 bad input.
+  validate.py reference --case C --runs DIR [--parts dem dem-fine]
+      reduce the complete DEM runs to validation/reference/<case>/<part>.json
+      (with the DONE provenance and a particle snapshot plot).
+  validate.py metrics   --case C --part P --run DIR -o FILE.json [--window T0 T1]
+      the metrics of one run folder.
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+
+from cfdcpm_validation import cases, compare, metrics, readers, report  # noqa: E402
+from cfdcpm_validation.readers import ValidationInputError          # noqa: E402
+
+# The columns of a comparison, in report order: part name, label, kind.
+PARTS = [
+    ("cpm-ss", "CPM-SS", "cpmfoam"),
+    ("cpm-hc", "CPM-HC", "cpmfoam"),
+    ("dem", "DEM", "cpmfoam"),
+    ("dem-fine", "DEM 2x30x90", "cpmfoam"),
+    ("mppic", "MP-PIC", "mppic"),
+]
+LABELS = {p: label for p, label, _ in PARTS}
+KINDS = {p: kind for p, _, kind in PARTS}
+MPPIC_RHO_GAS = 1.2   # the tutorial's rho.air (constant/transportProperties)
+
+
+def reference_dir(case):
+    return os.path.join(here, "reference", case.name)
+
+
+def read_done(run):
+    info = {}
+    path = os.path.join(run, "DONE")
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                k, _, v = line.strip().partition(" ")
+                info[k] = v
+    return info
+
+
+def particle_mode(coupling_properties):
+    try:
+        with open(coupling_properties) as f:
+            for line in f:
+                words = line.split()
+                if len(words) >= 2 and words[0] == "particleMode":
+                    return words[1].rstrip(";")
+    except OSError as e:
+        raise ValidationInputError(f"{coupling_properties}: cannot read ({e.strerror})")
+    raise ValidationInputError(f"{coupling_properties}: no particleMode entry")
+
+
+def load_frames(run, kind, case):
+    if kind == "mppic":
+        return readers.read_mppic_frames(run, case.mppic_offset)
+    cfd = os.path.join(run, "CFD")
+    mode = particle_mode(os.path.join(cfd, "constant", "couplingProperties"))
+    script = os.path.join(run, "DEM", f"in.liggghts_{mode}")
+    return readers.read_liggghts_frames(os.path.join(cfd, "post"), readers.liggghts_timestep(script))
+
+
+def run_metrics(run, part, case, window, blocks, snapshots=()):
+    """Metrics of one complete run folder."""
+    kind = KINDS.get(part, "cpmfoam")
+    if not os.path.exists(os.path.join(run, "DONE")):
+        raise ValidationInputError(f"{run}: no DONE file: the run is not complete")
+    frames = load_frames(run, kind, case)
+    if kind == "mppic":
+        t, dp = readers.read_mppic_pressure_drop(run, MPPIC_RHO_GAS)
+        pressure = (t, dp, None)
+        log = os.path.join(run, "log.MPPICFoam")
+    else:
+        pressure = readers.read_pressure_drop(os.path.join(run, "CFD", "postProcessing", "pressureDrop.dat"))
+        log = os.path.join(run, "CFD", "log.cpmFoam")
+    wall, _ = readers.wall_per_simulated_second(log, *window)
+    m = metrics.compute(frames, case, window, blocks, pressure, wall, LABELS.get(part, part), snapshots)
+    m["provenance"] = read_done(run)
+    return m, frames
+
+
+def window_of(case, part, args):
+    if args.window:
+        return tuple(args.window)
+    if part.startswith("dem"):
+        return case.reference_window
+    return case.window
+
+
+def cmd_metrics(args):
+    case = cases.get_case(args.case)
+    window = window_of(case, args.part, args)
+    m, _ = run_metrics(args.run, args.part, case, window, case.blocks, case.snapshots)
+    with open(args.output, "w") as f:
+        json.dump(m, f)
+    print(f"validate.py: wrote {args.output}")
+    return 0
+
+
+def cached_metrics(run, part, case, window, out_dir):
+    """Metrics of a run, from OUT/metrics/<part>.json when it is newer than DONE."""
+    cache = os.path.join(out_dir, "metrics", f"{part}.json")
+    done = os.path.join(run, "DONE")
+    if os.path.exists(cache) and os.path.getmtime(cache) > os.path.getmtime(done):
+        with open(cache) as f:
+            m = json.load(f)
+        if m.get("window") == list(window):
+            return m, None
+    print(f"validate.py: reducing {run} ({LABELS.get(part, part)}, window {window[0]:g}-{window[1]:g} s)", flush=True)
+    m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots)
+    os.makedirs(os.path.dirname(cache), exist_ok=True)
+    with open(cache, "w") as f:
+        json.dump(m, f)
+    return m, frames
+
+
+def snapshot_frames(run, part, case):
+    """{time: Frame} at the case's snapshot times, read from the dumps."""
+    try:
+        frames = load_frames(run, KINDS.get(part, "cpmfoam"), case)
+    except ValidationInputError:
+        return {}
+    out = {}
+    for t in case.snapshots:
+        best = min(frames, key=lambda f: abs(f.time - t))
+        if abs(best.time - t) < 1e-6 + 0.5 * (frames[1].time - frames[0].time if len(frames) > 1 else 0):
+            out[t] = best
+    return out
+
+
+def all_finite(m):
+    bad = [k for k, v in m["scalars"].items() if not np.isfinite(v["value"])]
+    return bad
+
+
+def cmd_report(args):
+    case = cases.get_case(args.case)
+    os.makedirs(args.out, exist_ok=True)
+    columns, snaps, notes = [], [], []
+    for part, label, kind in PARTS:
+        run = os.path.join(args.runs, part)
+        window = window_of(case, part, args)
+        if os.path.exists(os.path.join(run, "DONE")):
+            m, _ = cached_metrics(run, part, case, window, args.out)
+            columns.append((part, m))
+            snaps.append((label, snapshot_frames(run, part, case)))
+            notes.append(f"- **{label}**: run `{run}` ({m['provenance'].get('command', '?')}; "
+                         f"commit {m['provenance'].get('commit', '?')}).")
+        elif part.startswith("dem") and not args.no_reference:
+            ref = os.path.join(reference_dir(case), f"{part}.json")
+            if os.path.exists(ref):
+                with open(ref) as f:
+                    m = json.load(f)
+                columns.append((part, m))
+                snaps.append((label + " (reference)", {float(k): v for k, v in m.get("snapshots", {}).items()}))
+                prov = m.get("provenance", {})
+                notes.append(f"- **{label}**: the committed reference `validation/reference/{case.name}/{part}.json` "
+                             f"(commit {prov.get('commit', '?')}, `{prov.get('command', '?')}`, "
+                             f"{prov.get('wall_s', '?')} s wall on {prov.get('machine', '?')}).")
+        elif os.path.exists(run):
+            notes.append(f"- **{label}**: `{run}` is not complete (no DONE): left out.")
+    if not columns:
+        print(f"validate.py: nothing to report: no complete run in {args.runs} and no reference", file=sys.stderr)
+        return 1
+    by_part = dict(columns)
+    checks, precision = [], []
+    if "cpm-ss" in by_part and "dem" in by_part:
+        checks = compare.check(by_part["cpm-ss"], by_part["dem"], case.eps_max)
+        precision = compare.reference_precision(by_part["dem"])
+    named = [(LABELS[p], m) for p, m in columns]
+    path = report.write(args.out, case, named, checks, precision, snaps, notes)
+    with open(os.path.join(args.out, "checks.json"), "w") as f:
+        json.dump({"checks": checks, "precision": precision}, f, default=str)
+    print(f"validate.py: wrote {path}")
+    bad = {LABELS[p]: all_finite(m) for p, m in columns}
+    for label, keys in bad.items():
+        if keys:
+            print(f"validate.py: {label}: not finite: {', '.join(keys)}")
+    for r in checks:
+        state = "n/a" if r["ok"] is None else ("holds" if r["ok"] else "MISSED")
+        d = r["difference"]
+        ds = "-" if d is None else (f"{d:+.3f}" if r["kind"] != "rel" else f"{d:+.1%}")
+        print(f"validate.py: {r['what']:<24} {ds:>10}  tolerance {r['tolerance']:g}  {state}")
+    if checks and any(r["ok"] is False for r in checks):
+        return 3
+    return 0
+
+
+def cmd_reference(args):
+    case = cases.get_case(args.case)
+    dest = reference_dir(case)
+    os.makedirs(dest, exist_ok=True)
+    for part in args.parts:
+        run = os.path.join(args.runs, part)
+        window = tuple(args.window) if args.window else case.reference_window
+        m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots)
+        path = os.path.join(dest, f"{part}.json")
+        with open(path, "w") as f:
+            json.dump(m, f, separators=(",", ":"))
+        snaps = [(LABELS[part], {t: fr for t in case.snapshots for fr in frames if abs(fr.time - t) < 1e-6})]
+        report.plot_snapshots(snaps, list(case.snapshots), case.box, os.path.join(dest, f"{part}-snapshots.png"))
+        print(f"validate.py: wrote {path} ({os.path.getsize(path) // 1024} kB)")
+    return 0
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("report")
+    r.add_argument("--case", required=True)
+    r.add_argument("--runs", required=True)
+    r.add_argument("--out", required=True)
+    r.add_argument("--window", type=float, nargs=2)
+    r.add_argument("--no-reference", action="store_true")
+    f = sub.add_parser("reference")
+    f.add_argument("--case", required=True)
+    f.add_argument("--runs", required=True)
+    f.add_argument("--parts", nargs="+", default=["dem"])
+    f.add_argument("--window", type=float, nargs=2)
+    m = sub.add_parser("metrics")
+    m.add_argument("--case", required=True)
+    m.add_argument("--part", required=True)
+    m.add_argument("--run", required=True)
+    m.add_argument("-o", "--output", required=True)
+    m.add_argument("--window", type=float, nargs=2)
+    args = p.parse_args(argv)
+    try:
+        return {"report": cmd_report, "reference": cmd_reference, "metrics": cmd_metrics}[args.cmd](args)
+    except (ValidationInputError, KeyError) as e:
+        print(f"validate.py: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
