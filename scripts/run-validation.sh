@@ -17,6 +17,7 @@
 #   --window T0 T1 averaging window (default: the case's)
 #   --jobs N       parts run side by side, one core each (default: 2)
 #   --report-only  no runs: report what out/validation/<case>/runs holds
+#   --no-build     neither install nor build (the tests: the build is there)
 # A part whose folder has DONE is not run again, so an interrupted comparison
 # resumes where it stopped (an unfinished part starts again; the old folder
 # is kept as <part>.incomplete.<date>).
@@ -25,7 +26,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${CFDCPM_BUILD_DIR:-$root/build}
-case_name=goldschmidt; quick=0; fresh_dem=0; fine_dem=0; mppic=1; parts=""; end=""; window=(); jobs=2; report_only=0
+case_name=goldschmidt; quick=0; fresh_dem=0; fine_dem=0; mppic=1; parts=""; end=""; window=(); jobs=2; report_only=0; no_build=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1; shift ;;
@@ -37,7 +38,8 @@ while [ $# -gt 0 ]; do
     --window) window=(--window "$2" "$3"); shift 3 ;;
     --jobs) jobs=$2; shift 2 ;;
     --report-only) report_only=1; shift ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    --no-build) no_build=1; shift ;;
+    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
     -*) echo "run-validation.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) case_name=$1; shift ;;
   esac
@@ -74,8 +76,11 @@ if [ -z "$parts" ]; then
 fi
 
 if [ "$report_only" -eq 0 ]; then
-  bash "$root/scripts/setup-deps.sh"
-  bash "$root/scripts/build.sh"
+  if [ "$no_build" -eq 0 ]; then
+    bash "$root/scripts/setup-deps.sh"
+    bash "$root/scripts/build.sh"
+  fi
+  [ -x "$build/bin/cpmFoam" ] || { echo "run-validation.sh: no $build/bin/cpmFoam: build first (scripts/build.sh)" >&2; exit 1; }
   export PATH="$build/bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
   export CFDCPM_CASES_COMMON=$root/cases/common CFDCPM_SCRIPTS=$root/scripts
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

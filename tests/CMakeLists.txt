@@ -5,6 +5,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# ---- validation/: the pipeline on synthetic input (numpy from Debian) --------
+set(DEBIAN_PYTHON /usr/bin/python3)
+set(VALIDATION_DIR ${PROJECT_SOURCE_DIR}/validation)
+file(GLOB _validation_tests RELATIVE ${VALIDATION_DIR}/tests ${VALIDATION_DIR}/tests/test_*.py)
+foreach(_t ${_validation_tests})
+  string(REPLACE ".py" "" _module ${_t})
+  add_test(NAME validation_${_module}
+    COMMAND ${DEBIAN_PYTHON} -m unittest -v tests.${_module}
+    WORKING_DIRECTORY ${VALIDATION_DIR})
+  set_tests_properties(validation_${_module} PROPERTIES LABELS unit TIMEOUT 60)
+endforeach()
+
 if(NOT TARGET liggghts_bin)
   return()   # the rest tests the LIGGGHTS and OpenFOAM sides
 endif()
@@ -250,4 +262,32 @@ if(TARGET cpmFoam)
 
   # Model B on the same bed
   coupled_test(coupled_fluidized_bed_cpm_modelB 1 fluidizedBed "mode=cpm modelType=B" "${_fluidized_checks}")
+
+  # the main case, cases/goldschmidt, through its own Allrun for 10 coupling
+  # steps in each mode (DEM: 200 steps of 1e-5 s): it starts, keeps every
+  # particle, writes the pressure drop of every step, and ends
+  foreach(mode cpm dem)
+    set(_work ${TEST_WORK}/goldschmidt_${mode})
+    add_test(NAME goldschmidt_main_case_${mode}
+      COMMAND bash -c "rm -rf ${_work} && mkdir -p ${TEST_WORK} && cp -r ${PROJECT_SOURCE_DIR}/cases/goldschmidt ${_work} && cd ${_work} \
+        && PATH=${PROJECT_BINARY_DIR}/bin:$PATH CFDCPM_CASES_COMMON=${PROJECT_SOURCE_DIR}/cases/common \
+           CFDCPM_SCRIPTS=${PROJECT_SOURCE_DIR}/scripts OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+           ./Allrun ${mode} --end 0.002 \
+        && cd CFD && grep -q '^End' log.cpmFoam && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat \
+        && test $(grep -vc '^#' postProcessing/pressureDrop.dat) -eq 10 \
+        && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam")
+    set_tests_properties(goldschmidt_main_case_${mode} PROPERTIES LABELS integration TIMEOUT 300)
+  endforeach()
+
+  # validation: scripts/run-validation.sh --quick end to end (CPM-SS, CPM-HC and
+  # DEM on the quick bed, from scratch): the report, its plots and every metric
+  # exist and are finite. Exit 3 (tolerances missed) is an answer, not a failure.
+  set(_vwork ${TEST_WORK}/validation_quick)
+  add_test(NAME validation_quick_end_to_end
+    COMMAND bash -c "rm -rf ${_vwork} && mkdir -p ${_vwork} && CFDCPM_OUT=${_vwork} CFDCPM_BUILD_DIR=${PROJECT_BINARY_DIR} \
+        bash ${PROJECT_SOURCE_DIR}/scripts/run-validation.sh --quick --no-build --fresh-dem; rc=$?; \
+        [ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo \"run-validation.sh exited $rc\"; exit 1; }; \
+        ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_validation_report.py \
+        ${_vwork}/validation/quick cpm-ss cpm-hc dem")
+  set_tests_properties(validation_quick_end_to_end PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2)
 endif()

@@ -120,7 +120,7 @@ def cached_metrics(run, part, case, window, out_dir):
     if os.path.exists(cache) and os.path.getmtime(cache) > os.path.getmtime(done):
         with open(cache) as f:
             m = json.load(f)
-        if m.get("window") == list(window):
+        if m.get("requested_window") == list(window):
             return m, None
     print(f"validate.py: reducing {run} ({LABELS.get(part, part)}, window {window[0]:g}-{window[1]:g} s)", flush=True)
     m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots)

@@ -25,8 +25,9 @@ def particle_volume(frame):
 def cell_solids_fraction(frame, box, cells):
     """eps_s per cell, (nx, ny, nz), from trilinear (cloud-in-cell) weights
     with the ghost weights folded back at the walls: the mapping of the model
-    itself (docs/model.md, eq. 18), so its eps_max constraint is checked with
-    its own measure. Sum of eps_s * V_cell = total particle volume."""
+    itself (eq. 18 with folding at walls, docs/cpm-core.md "Choices" 1), so its
+    eps_max constraint is checked with its own measure.
+    Sum of eps_s * V_cell = total particle volume."""
     cells = np.asarray(cells)
     h = np.array(box.hi, float) / cells
     s = frame.position / h - 0.5

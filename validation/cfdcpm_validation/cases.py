@@ -1,8 +1,8 @@
 """The validation cases: geometry, material, the analysis grid and the windows.
 
 A case here is what the pipeline needs to know about a bed that the files of
-a run do not say. Values are the spec's Table 3 (docs/model.md, "Reference
-cases") unless a comment says otherwise.
+a run do not say. Values are the CPM paper's Table 3 (docs/validation.md,
+"Cases") unless a comment says otherwise.
 """
 from dataclasses import dataclass, field
 

@@ -23,6 +23,8 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
     time of the run), its pressure-drop series `pressure` = (t, dp, dp_patch or
     None) and its wall time per simulated second."""
     t0, t1 = window
+    if frames:   # a run that ends before the window does is averaged up to its end, and says so
+        t1 = min(t1, max(f.time for f in frames))
     frames = [f for f in frames if t0 - 1e-9 <= f.time <= t1 + 1e-9]
     if len(frames) < 2:
         raise ValidationInputError(f"{label}: {len(frames)} particle frame(s) in the window {t0}-{t1} s "
@@ -35,7 +37,7 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
     first = frames[0]
     mass = float(np.sum(bed.particle_volume(first))) * case.rho_p
     area = case.box[0] * case.box[1]
-    out = {"label": label, "window": [t0, t1], "frames": n, "frame_interval": dt_frames,
+    out = {"label": label, "window": [t0, t1], "requested_window": list(window), "frames": n, "frame_interval": dt_frames,
            "particles": float(np.sum(first.weight)), "weight_per_area": mass * G / area, "scalars": {},
            "profiles": {}, "maps": {}, "series": {}}
     S = out["scalars"]

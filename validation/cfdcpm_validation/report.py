@@ -31,6 +31,9 @@ ROWS = [
 ]
 
 
+SCALES = {key: scale for key, _, scale, _ in ROWS}
+
+
 def _fmt(entry, scale=1.0):
     if entry is None:
         return "-"
@@ -174,7 +177,9 @@ def plot_series(columns, path, span=5.0):
 def plot_snapshots(snapshots, times, box, path):
     """snapshots: [(name, {time: Frame or eps_s map})]; particles coloured by v_z,
     or the depth-averaged solids fraction where only the map is kept."""
-    fig, axes = plt.subplots(len(times), len(snapshots), figsize=(2.0 * len(snapshots) + 1, 5.0 * len(times)),
+    aspect = 0.75 * box[2] / box[1]
+    fig, axes = plt.subplots(len(times), len(snapshots),
+                             figsize=(2.2 * len(snapshots) + 0.5, min(2.2 * aspect, 5.0) * len(times) + 0.5),
                              squeeze=False)
     for j, (name, by_time) in enumerate(snapshots):
         for i, t in enumerate(times):
@@ -187,8 +192,9 @@ def plot_snapshots(snapshots, times, box, path):
                 ax.imshow(eps.T, origin="lower", extent=[0, box[1] * 100, 0, box[2] * 100], vmin=0, vmax=0.65,
                           cmap="Greys")
             else:
-                ax.scatter(item.position[:, 1] * 100, item.position[:, 2] * 100, s=0.3, c=item.velocity[:, 2],
-                           cmap="coolwarm", vmin=-0.5, vmax=0.5, linewidths=0)
+                size = float(np.clip(3000.0 / len(item.radius), 0.4, 4.0))
+                ax.scatter(item.position[:, 1] * 100, item.position[:, 2] * 100, s=size, c=item.velocity[:, 2],
+                           cmap="turbo", vmin=-0.6, vmax=0.6, linewidths=0)
             ax.set_xlim(0, box[1] * 100)
             ax.set_ylim(0, box[2] * 100 * 0.75)
             ax.set_aspect("equal")
@@ -223,6 +229,8 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes):
     lines.append("| W/A [Pa] | " + " | ".join(f"{m['weight_per_area']:.0f}" for _, m in columns) + " |")
     lines += ["", "## CPM-SS against DEM: the tolerances", ""]
     if checks:
+        lines.append("Lengths in cm, pressures in Pa, as above.")
+        lines.append("")
         lines.append("| metric | CPM-SS | DEM | difference | error of the difference | tolerance | holds |")
         lines.append("|---|---|---|---|---|---|---|")
         for r in checks:
@@ -238,8 +246,9 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes):
                 diff = f"{r['candidate']['value']:.3f} ({r['note']})"
                 err, tol = "-", f"<= {r['tolerance']:+g}"
             held = "n/a" if r["ok"] is None else ("yes" if r["ok"] else "**no**")
-            a = _fmt(r["candidate"]) if r["candidate"] else "-"
-            b = _fmt(r["reference"]) if r["reference"] else "-"
+            scale = SCALES.get(r["key"], 1)
+            a = _fmt(r["candidate"], scale) if r["candidate"] else "-"
+            b = _fmt(r["reference"], scale) if r["reference"] else "-"
             lines.append(f"| {r['what']} | {a} | {b} | {diff} | {err} | {tol} | {held} |")
         held = [r for r in checks if r["ok"]]
         missed = [r for r in checks if r["ok"] is False]
