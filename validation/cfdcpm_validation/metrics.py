@@ -18,6 +18,14 @@ def _finite_list(a):
     return [None if not np.isfinite(x) else float(x) for x in np.ravel(a)]
 
 
+def _momentum_change_rate(frames, rho_p):
+    """d(particle momentum)/dt, z, averaged over the frames' span [N]."""
+    def pz(f):
+        return float(np.sum(bed.particle_volume(f) * rho_p * f.velocity[:, 2]))
+    span = frames[-1].time - frames[0].time
+    return (pz(frames[-1]) - pz(frames[0])) / span if span > 0 else 0.0
+
+
 def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label="", snapshots=()):
     """Metrics of a run from its particle frames (readers.Frame, every written
     time of the run), its pressure-drop series `pressure` = (t, dp, dp_patch or
@@ -152,6 +160,17 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
         if dp_patch is not None:
             m, e, _ = statistics.mean_with_error(dp_patch[sel])
             S["pressure_drop_patch_mean"] = _scalar(m, e, "Pa", "from the patch values that grad p sees")
+            # The momentum balance of gas and particles over the window: the
+            # pressure force A dp_patch carries the weight and the change of the
+            # particles' momentum, M (v_cm(t1) - v_cm(t0)) / (t1 - t0); what is
+            # left is what the walls and the floor carry (or an inconsistency
+            # between the forces on the particles and their reaction on the gas).
+            impulse = _momentum_change_rate(frames, case.rho_p)
+            residual = m - (mass * G + impulse) / area
+            S["momentum_balance_residual"] = _scalar(residual / out["weight_per_area"], e / out["weight_per_area"], "-",
+                                                     "(dp_patch - (W + dP/dt)/A) / (W/A): walls, floor, inconsistency")
+            S["momentum_change_term"] = _scalar(impulse / area / out["weight_per_area"], unit="-",
+                                                method="M dv_cm/dt over the window / W")
         keep = max(1, int(round(0.01 / step)))   # the series at 100 Hz is enough for the plots
         out["series"]["pressure_drop"] = {"t": ts[::keep].tolist(), "value": x[::keep].tolist()}
     if wall_per_s is not None:

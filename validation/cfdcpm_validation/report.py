@@ -22,6 +22,8 @@ ROWS = [
     ("pressure_drop_mean", "mean pressure drop", 1, "Pa"),
     ("pressure_drop_over_weight", "mean pressure drop / (W/A)", 1, ""),
     ("pressure_drop_patch_mean", "mean pressure drop, patch values", 1, "Pa"),
+    ("momentum_change_term", "particle momentum change / W", 1, ""),
+    ("momentum_balance_residual", "momentum balance residual / W", 1, ""),
     ("pressure_drop_std", "pressure-drop std", 1, "Pa"),
     ("pressure_drop_frequency", "pressure-drop frequency", 1, "Hz"),
     ("eps_s_max", "max cell eps_s", 1, ""),
