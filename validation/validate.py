@@ -90,7 +90,10 @@ def run_metrics(run, part, case, window, blocks, snapshots=()):
         pressure = readers.read_pressure_drop(os.path.join(run, "CFD", "postProcessing", "pressureDrop.dat"))
         log = os.path.join(run, "CFD", "log.cpmFoam")
     wall, _ = readers.wall_per_simulated_second(log, *window)
+    cpu, _ = readers.wall_per_simulated_second(log, *window, which="ExecutionTime")
     m = metrics.compute(frames, case, window, blocks, pressure, wall, LABELS.get(part, part), snapshots)
+    # CPU time is what a busy machine does not inflate (one rank: wall = CPU when alone)
+    m["scalars"]["cpu_per_simulated_s"] = metrics.scalar(cpu, unit="s/s", method="ExecutionTime over the window")
     m["provenance"] = read_done(run)
     return m, frames
 
@@ -120,7 +123,7 @@ def cached_metrics(run, part, case, window, out_dir):
     if os.path.exists(cache) and os.path.getmtime(cache) > os.path.getmtime(done):
         with open(cache) as f:
             m = json.load(f)
-        if m.get("requested_window") == list(window):
+        if m.get("requested_window") == list(window) and m.get("version") == metrics.VERSION:
             return m, None
     print(f"validate.py: reducing {run} ({LABELS.get(part, part)}, window {window[0]:g}-{window[1]:g} s)", flush=True)
     m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots)

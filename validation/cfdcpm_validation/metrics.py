@@ -8,9 +8,11 @@ from . import bed, bubbles, statistics
 from .readers import ValidationInputError
 
 G = 9.81
+# Bumped when a metric changes, so that cached metrics/<part>.json are redone
+VERSION = 3
 
 
-def _scalar(value, error=float("nan"), unit="", method=""):
+def scalar(value, error=float("nan"), unit="", method=""):
     return {"value": float(value), "error": float(error), "unit": unit, "method": method}
 
 
@@ -45,7 +47,7 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
     first = frames[0]
     mass = float(np.sum(bed.particle_volume(first))) * case.rho_p
     area = case.box[0] * case.box[1]
-    out = {"label": label, "window": [t0, t1], "requested_window": list(window), "frames": n, "frame_interval": dt_frames,
+    out = {"version": VERSION, "label": label, "window": [t0, t1], "requested_window": list(window), "frames": n, "frame_interval": dt_frames,
            "particles": float(np.sum(first.weight)), "weight_per_area": mass * G / area, "scalars": {},
            "profiles": {}, "maps": {}, "series": {}}
     S = out["scalars"]
@@ -57,10 +59,10 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
     out["maps"]["eps_s_std"] = depth_avg.std(axis=0).tolist()
     out["maps"]["cell_size"] = [case.box[1] / cells[1], case.box[2] / cells[2]]
     cell_max = eps_cells.reshape(n, -1).max(axis=1)
-    S["eps_s_max"] = _scalar(cell_max.max(), unit="-", method="max over cells and frames")
-    S["cells_above_eps_max"] = _scalar(np.sum(eps_cells > case.eps_max), unit="cell-frames",
+    S["eps_s_max"] = scalar(cell_max.max(), unit="-", method="max over cells and frames")
+    S["cells_above_eps_max"] = scalar(np.sum(eps_cells > case.eps_max), unit="cell-frames",
                                        method=f"count of cells above eps_max = {case.eps_max}, all frames")
-    S["frames_above_eps_max_tol"] = _scalar(np.sum(cell_max > case.eps_max + 0.01), unit="frames",
+    S["frames_above_eps_max_tol"] = scalar(np.sum(cell_max > case.eps_max + 0.01), unit="frames",
                                             method=f"frames with a cell above eps_max + 0.01, of {n}")
 
     # ---- eps_s(z) and the bed height ------------------------------------------
@@ -71,16 +73,16 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
     out["profiles"]["eps_s_z"] = {"z": z.tolist(), "value": [m[0] for m in mean_err],
                                   "error": _finite_list([m[1] for m in mean_err])}
     h_mean, h_err, _ = statistics.block_estimate(lambda s: bed.bed_height(slabs[s].mean(axis=0), z), n, blocks)
-    S["bed_height_mean"] = _scalar(bed.bed_height(slabs.mean(axis=0), z), h_err, "m",
+    S["bed_height_mean"] = scalar(bed.bed_height(slabs.mean(axis=0), z), h_err, "m",
                                    "largest gradient of the time-averaged porosity profile; blocks")
     heights = np.array([bed.bed_height(slabs[i], z) for i in range(n)])
     out["series"]["bed_height"] = {"t": times.tolist(), "value": heights.tolist()}
     m, e, tau = statistics.mean_with_error(heights)
-    S["bed_height_series_mean"] = _scalar(m, e, "m", f"mean of the instantaneous heights; tau_int {tau:.1f} frames")
+    S["bed_height_series_mean"] = scalar(m, e, "m", f"mean of the instantaneous heights; tau_int {tau:.1f} frames")
     _, std_err, _ = statistics.block_estimate(lambda s: heights[s].std(ddof=1), n, blocks)
-    S["bed_height_std"] = _scalar(heights.std(ddof=1), std_err, "m", "std of the instantaneous heights; blocks")
+    S["bed_height_std"] = scalar(heights.std(ddof=1), std_err, "m", "std of the instantaneous heights; blocks")
     _, f_err, _ = statistics.block_estimate(lambda s: statistics.dominant_frequency(heights[s], dt_frames), n, blocks)
-    S["bed_height_frequency"] = _scalar(statistics.dominant_frequency(heights, dt_frames), f_err, "Hz",
+    S["bed_height_frequency"] = scalar(statistics.dominant_frequency(heights, dt_frames), f_err, "Hz",
                                         "periodogram peak above 0.2 Hz; blocks")
 
     # ---- velocity profiles across the width -------------------------------------
@@ -110,11 +112,11 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
         return np.mean(d) if d else np.nan
 
     _, d_err, _ = statistics.block_estimate(mean_diameter, n, blocks)
-    S["bubble_diameter_mean"] = _scalar(d_all.mean() if len(d_all) else np.nan, d_err, "m",
+    S["bubble_diameter_mean"] = scalar(d_all.mean() if len(d_all) else np.nan, d_err, "m",
                                         "area-equivalent, cells with eps_f > 0.8; blocks")
     counts = np.array([len(fb) for fb in per_frame], float)
     m, e, _ = statistics.mean_with_error(counts)
-    S["bubbles_per_frame"] = _scalar(m, e, "-", "bubbles per written time")
+    S["bubbles_per_frame"] = scalar(m, e, "-", "bubbles per written time")
     edges = np.arange(0.0, case.box[2] + case.bubble_bin, case.bubble_bin)
     centres = 0.5 * (edges[:-1] + edges[1:])
     hb = np.array([b.height for b in all_b])
@@ -148,18 +150,18 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
         ts, x = t[sel], dp[sel]
         step = float(np.median(np.diff(ts)))
         m, e, tau = statistics.mean_with_error(x)
-        S["pressure_drop_mean"] = _scalar(m, e, "Pa", f"inlet face (extrapolated) - outlet; tau_int {tau * step:.3g} s")
-        S["pressure_drop_over_weight"] = _scalar(m / out["weight_per_area"], e / out["weight_per_area"], "-",
+        S["pressure_drop_mean"] = scalar(m, e, "Pa", f"inlet face (extrapolated) - outlet; tau_int {tau * step:.3g} s")
+        S["pressure_drop_over_weight"] = scalar(m / out["weight_per_area"], e / out["weight_per_area"], "-",
                                                  "mean pressure drop / (W/A)")
         nd = len(x)
         _, e_std, _ = statistics.block_estimate(lambda s: x[s].std(ddof=1), nd, blocks)
-        S["pressure_drop_std"] = _scalar(x.std(ddof=1), e_std, "Pa", "blocks")
+        S["pressure_drop_std"] = scalar(x.std(ddof=1), e_std, "Pa", "blocks")
         _, e_f, _ = statistics.block_estimate(lambda s: statistics.dominant_frequency(x[s], step, fmax=20.0), nd, blocks)
-        S["pressure_drop_frequency"] = _scalar(statistics.dominant_frequency(x, step, fmax=20.0), e_f, "Hz",
+        S["pressure_drop_frequency"] = scalar(statistics.dominant_frequency(x, step, fmax=20.0), e_f, "Hz",
                                                "periodogram peak in 0.2-20 Hz; blocks")
         if dp_patch is not None:
             m, e, _ = statistics.mean_with_error(dp_patch[sel])
-            S["pressure_drop_patch_mean"] = _scalar(m, e, "Pa", "from the patch values that grad p sees")
+            S["pressure_drop_patch_mean"] = scalar(m, e, "Pa", "from the patch values that grad p sees")
             # The momentum balance of gas and particles over the window: the
             # pressure force A dp_patch carries the weight and the change of the
             # particles' momentum, M (v_cm(t1) - v_cm(t0)) / (t1 - t0); what is
@@ -167,14 +169,14 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
             # between the forces on the particles and their reaction on the gas).
             impulse = _momentum_change_rate(frames, case.rho_p)
             residual = m - (mass * G + impulse) / area
-            S["momentum_balance_residual"] = _scalar(residual / out["weight_per_area"], e / out["weight_per_area"], "-",
+            S["momentum_balance_residual"] = scalar(residual / out["weight_per_area"], e / out["weight_per_area"], "-",
                                                      "(dp_patch - (W + dP/dt)/A) / (W/A): walls, floor, inconsistency")
-            S["momentum_change_term"] = _scalar(impulse / area / out["weight_per_area"], unit="-",
+            S["momentum_change_term"] = scalar(impulse / area / out["weight_per_area"], unit="-",
                                                 method="M dv_cm/dt over the window / W")
         keep = max(1, int(round(0.01 / step)))   # the series at 100 Hz is enough for the plots
         out["series"]["pressure_drop"] = {"t": ts[::keep].tolist(), "value": x[::keep].tolist()}
     if wall_per_s is not None:
-        S["wall_per_simulated_s"] = _scalar(wall_per_s, unit="s/s", method="ClockTime over the window")
+        S["wall_per_simulated_s"] = scalar(wall_per_s, unit="s/s", method="ClockTime over the window")
 
     # ---- snapshots: the depth-averaged map at the snapshot times ---------------------
     out["snapshots"] = {}

@@ -239,8 +239,9 @@ def read_pressure_drop(path):
     return data[:, 0], data[:, 1], patch
 
 
-def read_clock_times(log):
-    """(t, ClockTime) of every step of an OpenFOAM solver log."""
+def read_clock_times(log, which="ClockTime"):
+    """(t, ClockTime) of every step of an OpenFOAM solver log (or ExecutionTime,
+    the process's CPU time, which other processes on the machine do not inflate)."""
     try:
         with open(log, errors="replace") as f:
             text = f.read()
@@ -255,7 +256,7 @@ def read_clock_times(log):
             except (IndexError, ValueError):
                 current = None
         elif "ClockTime =" in line and current is not None:
-            m = re.search(r"ClockTime = ([0-9.eE+-]+)", line)
+            m = re.search(which + r" = ([0-9.eE+-]+)", line)
             if m:
                 t.append(current)
                 clock.append(float(m.group(1)))
@@ -265,9 +266,10 @@ def read_clock_times(log):
     return np.array(t), np.array(clock)
 
 
-def wall_per_simulated_second(log, t_from, t_to):
-    """Wall seconds per simulated second between the steps nearest t_from and t_to."""
-    t, clock = read_clock_times(log)
+def wall_per_simulated_second(log, t_from, t_to, which="ClockTime"):
+    """Wall (or CPU, which="ExecutionTime") seconds per simulated second
+    between the steps nearest t_from and t_to."""
+    t, clock = read_clock_times(log, which)
     i, j = np.searchsorted(t, t_from), np.searchsorted(t, t_to, side="right") - 1
     i = min(max(i, 0), len(t) - 1)
     j = min(max(j, 0), len(t) - 1)
