@@ -76,10 +76,11 @@ def load_frames(run, kind, case):
     return readers.read_liggghts_frames(os.path.join(cfd, "post"), readers.liggghts_timestep(script))
 
 
-def run_metrics(run, part, case, window, blocks, snapshots=()):
-    """Metrics of one complete run folder."""
+def run_metrics(run, part, case, window, blocks, snapshots=(), allow_incomplete=False):
+    """Metrics of one complete run folder (or, with allow_incomplete, of what
+    an unfinished one has written so far, which the provenance then says)."""
     kind = KINDS.get(part, "cpmfoam")
-    if not os.path.exists(os.path.join(run, "DONE")):
+    if not os.path.exists(os.path.join(run, "DONE")) and not allow_incomplete:
         raise ValidationInputError(f"{run}: no DONE file: the run is not complete")
     frames = load_frames(run, kind, case)
     if kind == "mppic":
@@ -95,6 +96,9 @@ def run_metrics(run, part, case, window, blocks, snapshots=()):
     # CPU time is what a busy machine does not inflate (one rank: wall = CPU when alone)
     m["scalars"]["cpu_per_simulated_s"] = metrics.scalar(cpu, unit="s/s", method="ExecutionTime over the window")
     m["provenance"] = read_done(run)
+    if not m["provenance"]:
+        m["provenance"] = {"incomplete": f"not finished: reduced up to t = {frames[-1].time:g} s, "
+                                         f"the last dump when it was read"}
     return m, frames
 
 
@@ -212,7 +216,7 @@ def cmd_reference(args):
     for part in args.parts:
         run = os.path.join(args.runs, part)
         window = tuple(args.window) if args.window else case.reference_window
-        m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots)
+        m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots, args.allow_incomplete)
         path = os.path.join(dest, f"{part}.json")
         with open(path, "w") as f:
             json.dump(m, f, separators=(",", ":"))
@@ -236,6 +240,8 @@ def main(argv=None):
     f.add_argument("--runs", required=True)
     f.add_argument("--parts", nargs="+", default=["dem"])
     f.add_argument("--window", type=float, nargs=2)
+    f.add_argument("--allow-incomplete", action="store_true",
+                   help="reduce a run without DONE up to its last dump (the provenance says so)")
     m = sub.add_parser("metrics")
     m.add_argument("--case", required=True)
     m.add_argument("--part", required=True)
