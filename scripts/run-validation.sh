@@ -6,7 +6,7 @@
 # as the MP-PIC column, then writes out/validation/<case>/report.md with the
 # metrics, the tolerance checks of CPM-SS against DEM and the plots.
 #   CASE           goldschmidt (default; the paper's 20 s, averaged over 2-20 s)
-#   --quick        the quick bed (validation/cases/quick: 3,300 particles,
+#   --quick        the quick bed (validation/cases/quick: 3,450 particles,
 #                  1 s, a minute or two of wall time per column), for tests
 #   --fresh-dem    run DEM (on the CPM grid) too, rather than use
 #                  validation/reference/<case>/dem.json
@@ -62,7 +62,11 @@ print(c.source, c.end, c.reference_end, c.mppic_end, " ".join(map(str, c.cells))
 PY
 ) || exit 2
 read -r source case_end ref_end mppic_end nx ny nz fx fy fz overlay <<< "$settings"
-[ -n "$end" ] && { case_end=$end; ref_end=$end; mppic_end=$end; }
+if [ -n "$end" ]; then
+  case_end=$end; ref_end=$end
+  # a case without an MP-PIC column (the quick bed) keeps none
+  [ "$mppic_end" != "0.0" ] && [ "$mppic_end" != "0" ] && mppic_end=$end
+fi
 
 out=${CFDCPM_OUT:-$root/out}/validation/$case_name
 runs=$out/runs
@@ -115,8 +119,11 @@ if [ "$report_only" -eq 0 ]; then
   [ "$failed" -eq 0 ] || { echo "run-validation.sh: a part failed (see above); the report covers the complete ones" >&2; }
 fi
 
+# a run of only some parts (the DEM reference, say) has nothing to check
+compare=()
+[[ " $parts " == *" cpm-ss "* ]] || compare=(--allow-no-comparison)
 set +e
-"${validate[@]}" report --case "$case_name" --runs "$runs" --out "$out" "${window[@]}"
+"${validate[@]}" report --case "$case_name" --runs "$runs" --out "$out" "${window[@]}" "${compare[@]}"
 status=$?
 set -e
 [ "${failed:-0}" -eq 1 ] && [ "$status" -eq 0 ] && status=1

@@ -7,19 +7,27 @@
 #             mppic:   OpenFOAM's MPPICFoam tutorial, ARGS = END WRITE_INTERVAL
 #     OVERLAY (environment, optional) a folder whose files replace the copy's
 #             (the quick bed: validation/cases/<name>/overlay)
-# A folder with DONE is complete and is left alone (exit 0). A folder without
-# it is an interrupted run: it is moved aside to DIR.incomplete.<date>, never
-# deleted, and the part runs again from the start. DONE records the commit,
-# the command, the machine and the wall time, for validation/reference/.
+# A folder with DONE from the same command is complete and is left alone
+# (exit 0). A folder without it is an interrupted run, and one whose DONE
+# records another command (another --end, --cells, --stress...) is another
+# run: either is moved aside to DIR.incomplete.<date> or DIR.other.<date>,
+# never deleted, and the part runs again from the start. DONE records the
+# commit, the command, the machine and the wall time, for validation/reference/.
 set -euo pipefail
 dir=$1; src=$2; kind=$3; shift 3
-if [ -f "$dir/DONE" ]; then
+wanted="command $kind $*"
+if [ -f "$dir/DONE" ] && grep -qxF "$wanted" "$dir/DONE"; then
   echo "run-part: $dir is complete (DONE), not run again"
   exit 0
 fi
 if [ -e "$dir" ]; then
-  aside="$dir.incomplete.$(date +%Y%m%d-%H%M%S)"
-  echo "run-part: $dir holds an interrupted run; moved to $aside"
+  if [ -f "$dir/DONE" ]; then
+    aside="$dir.other.$(date +%Y%m%d-%H%M%S)"
+    echo "run-part: $dir holds another run ($(grep '^command' "$dir/DONE")); moved to $aside"
+  else
+    aside="$dir.incomplete.$(date +%Y%m%d-%H%M%S)"
+    echo "run-part: $dir holds an interrupted run; moved to $aside"
+  fi
   mv "$dir" "$aside"
 fi
 [ -d "$src" ] || { echo "run-part: no case folder $src" >&2; exit 2; }
@@ -29,7 +37,8 @@ chmod -R u+w "$dir"
 if [ -n "${OVERLAY:-}" ]; then cp -r "$OVERLAY"/. "$dir"/; fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 commit=$(git -C "$root" rev-parse HEAD 2>/dev/null || echo unknown)
-dirty=$(git -C "$root" status --porcelain 2>/dev/null | grep -qv '^??' && echo " (with uncommitted changes)" || true)
+dirty=""
+git -C "$root" diff --quiet HEAD 2>/dev/null || dirty=" (with uncommitted changes)"
 start=$(date +%s)
 cd "$dir"
 case "$kind" in
@@ -50,7 +59,7 @@ esac
 end_s=$(date +%s)
 {
   echo "commit $commit$dirty"
-  echo "command $kind $*"
+  echo "$wanted"
   echo "source $src"
   echo "machine $(uname -n), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
   echo "started $(date -u -d @"$start" +%Y-%m-%dT%H:%M:%SZ)"

@@ -114,8 +114,7 @@ def cmd_metrics(args):
     case = cases.get_case(args.case)
     window = window_of(case, args.part, args)
     m, _ = run_metrics(args.run, args.part, case, window, case.blocks, case.snapshots)
-    with open(args.output, "w") as f:
-        json.dump(m, f)
+    write_json(args.output, m)
     print(f"validate.py: wrote {args.output}")
     return 0
 
@@ -125,29 +124,44 @@ def cached_metrics(run, part, case, window, out_dir):
     cache = os.path.join(out_dir, "metrics", f"{part}.json")
     done = os.path.join(run, "DONE")
     if os.path.exists(cache) and os.path.getmtime(cache) > os.path.getmtime(done):
-        with open(cache) as f:
-            m = json.load(f)
-        if m.get("requested_window") == list(window) and m.get("version") == metrics.VERSION:
-            return m, None
+        try:
+            with open(cache) as f:
+                m = json.load(f)
+            if m.get("requested_window") == list(window) and m.get("version") == metrics.VERSION:
+                return m, None
+        except ValueError:
+            print(f"validate.py: {cache} is not valid JSON; computing it again", flush=True)
     print(f"validate.py: reducing {run} ({LABELS.get(part, part)}, window {window[0]:g}-{window[1]:g} s)", flush=True)
     m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots)
     os.makedirs(os.path.dirname(cache), exist_ok=True)
-    with open(cache, "w") as f:
-        json.dump(m, f)
+    write_json(cache, m)
     return m, frames
 
 
+def write_json(path, data, **kw):
+    """Written next to its place and renamed, so an interrupted write leaves no half file."""
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(data, f, **kw)
+    os.replace(tmp, path)
+
+
 def snapshot_frames(run, part, case):
-    """{time: Frame} at the case's snapshot times, read from the dumps."""
-    try:
-        frames = load_frames(run, KINDS.get(part, "cpmfoam"), case)
-    except ValidationInputError:
-        return {}
+    """{time: Frame} at the case's snapshot times (within 1e-6 s), reading
+    only those dumps."""
     out = {}
     for t in case.snapshots:
-        best = min(frames, key=lambda f: abs(f.time - t))
-        if abs(best.time - t) < 1e-6 + 0.5 * (frames[1].time - frames[0].time if len(frames) > 1 else 0):
-            out[t] = best
+        try:
+            if KINDS.get(part, "cpmfoam") == "mppic":
+                found = readers.read_mppic_frames(run, case.mppic_offset, t_from=t - 1e-6, t_to=t + 1e-6)
+            else:
+                mode = particle_mode(os.path.join(run, "CFD", "constant", "couplingProperties"))
+                dt = readers.liggghts_timestep(os.path.join(run, "DEM", f"in.liggghts_{mode}"))
+                found = readers.read_liggghts_frames(os.path.join(run, "CFD", "post"), dt, t - 1e-6, t + 1e-6)
+        except ValidationInputError:
+            found = []
+        if found:
+            out[t] = found[0]
     return out
 
 
@@ -172,8 +186,14 @@ def cmd_report(args):
         elif part.startswith("dem") and not args.no_reference:
             ref = os.path.join(reference_dir(case), f"{part}.json")
             if os.path.exists(ref):
-                with open(ref) as f:
-                    m = json.load(f)
+                try:
+                    with open(ref) as f:
+                        m = json.load(f)
+                except ValueError as e:
+                    raise ValidationInputError(f"{ref}: not valid JSON ({e})")
+                if m.get("version") != metrics.VERSION:
+                    notes.append(f"- **Warning**: `{ref}` was reduced by metrics version {m.get('version')}, this is "
+                                 f"{metrics.VERSION}: remake it (validate.py reference) before trusting the comparison.")
                 columns.append((part, m))
                 snaps.append((label + " (reference)", {float(k): v for k, v in m.get("snapshots", {}).items()}))
                 prov = m.get("provenance", {})
@@ -190,10 +210,13 @@ def cmd_report(args):
     if "cpm-ss" in by_part and "dem" in by_part:
         checks = compare.check(by_part["cpm-ss"], by_part["dem"], case.eps_max)
         precision = compare.reference_precision(by_part["dem"])
+    for p, m in columns:
+        if m["window"] != m.get("requested_window", m["window"]):
+            notes.append(f"- **{LABELS[p]}: window cut short** to {m['window'][0]:g}-{m['window'][1]:g} s "
+                         f"(asked {m['requested_window'][0]:g}-{m['requested_window'][1]:g} s): the run ends earlier.")
     named = [(LABELS[p], m) for p, m in columns]
     path = report.write(args.out, case, named, checks, precision, snaps, notes)
-    with open(os.path.join(args.out, "checks.json"), "w") as f:
-        json.dump({"checks": checks, "precision": precision}, f, default=str)
+    write_json(os.path.join(args.out, "checks.json"), {"checks": checks, "precision": precision}, default=str)
     print(f"validate.py: wrote {path}")
     bad = {LABELS[p]: all_finite(m) for p, m in columns}
     for label, keys in bad.items():
@@ -204,7 +227,11 @@ def cmd_report(args):
         d = r["difference"]
         ds = "-" if d is None else (f"{d:+.3f}" if r["kind"] != "rel" else f"{d:+.1%}")
         print(f"validate.py: {r['what']:<24} {ds:>10}  tolerance {r['tolerance']:g}  {state}")
-    if checks and any(r["ok"] is False for r in checks):
+    if not checks:
+        print("validate.py: no CPM-SS and DEM columns to compare" +
+              ("" if args.allow_no_comparison else " (exit 1; --allow-no-comparison makes it 0)"))
+        return 0 if args.allow_no_comparison else 1
+    if any(r["ok"] is False for r in checks):
         return 3
     return 0
 
@@ -218,8 +245,7 @@ def cmd_reference(args):
         window = tuple(args.window) if args.window else case.reference_window
         m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots, args.allow_incomplete)
         path = os.path.join(dest, f"{part}.json")
-        with open(path, "w") as f:
-            json.dump(m, f, separators=(",", ":"))
+        write_json(path, m, separators=(",", ":"))
         snaps = [(LABELS[part], {t: fr for t in case.snapshots for fr in frames if abs(fr.time - t) < 1e-6})]
         report.plot_snapshots(snaps, list(case.snapshots), case.box, os.path.join(dest, f"{part}-snapshots.png"))
         print(f"validate.py: wrote {path} ({os.path.getsize(path) // 1024} kB)")
@@ -235,6 +261,8 @@ def main(argv=None):
     r.add_argument("--out", required=True)
     r.add_argument("--window", type=float, nargs=2)
     r.add_argument("--no-reference", action="store_true")
+    r.add_argument("--allow-no-comparison", action="store_true",
+                   help="exit 0 when there is no CPM-SS or no DEM column to check")
     f = sub.add_parser("reference")
     f.add_argument("--case", required=True)
     f.add_argument("--runs", required=True)
@@ -251,8 +279,12 @@ def main(argv=None):
     args = p.parse_args(argv)
     try:
         return {"report": cmd_report, "reference": cmd_reference, "metrics": cmd_metrics}[args.cmd](args)
-    except (ValidationInputError, KeyError) as e:
+    except ValidationInputError as e:
         print(f"validate.py: {e}", file=sys.stderr)
+        return 1
+    except KeyError as e:
+        print(f"validate.py: {e.args[0] if e.args else e} (a metrics file from another version of the pipeline?)",
+              file=sys.stderr)
         return 1
 
 

@@ -35,6 +35,8 @@ for part in parts:
     m = json.load(open(path))
     s = m["scalars"]
     for key in required:
+        if key == "pressure_drop_patch_mean" and part == "mppic":
+            continue   # MPPICFoam writes no pressureDrop.dat
         if key not in s:
             fail(f"{part}: no metric {key}")
         v = s[key]["value"]

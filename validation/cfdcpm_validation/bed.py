@@ -87,16 +87,32 @@ def box_smooth(y, width):
 def bed_height(profile, z, smooth=3):
     """Height of the largest porosity gradient d eps_f/dz = -d eps_s/dz of a
     solids-fraction profile (smoothed over `smooth` slabs), refined by a
-    parabola through the largest centred difference and its neighbours."""
+    parabola through the largest centred difference and its neighbours.
+
+    The search starts at the median height of the solids (half the particle
+    volume lies below it): the bed surface is always above it, while a dense
+    layer on the distributor or the lower edge of a bubble, whose gradients
+    can be as large, lies below it in a bubbling bed."""
     p = box_smooth(np.asarray(profile, float), smooth)
     grad = -np.gradient(p, z)
-    k = int(np.argmax(grad))
+    cumulative = np.cumsum(np.asarray(profile, float))
+    if cumulative[-1] <= 0:
+        return float("nan")
+    start = int(np.searchsorted(cumulative, 0.5 * cumulative[-1]))
+    k = start + int(np.argmax(grad[start:]))
     if 0 < k < len(z) - 1:
         a, b, c = grad[k - 1:k + 2]
         denom = a - 2 * b + c
         shift = 0.5 * (a - c) / denom if denom < 0 else 0.0
         return float(z[k] + np.clip(shift, -0.5, 0.5) * (z[1] - z[0]))
     return float(z[k])
+
+
+def outside_box(frame, box):
+    """Number of particle centres outside the box (they would be folded into
+    the wall cells, so they are counted and reported instead of hidden)."""
+    x = frame.position
+    return int(np.sum(np.any((x < 0) | (x > np.array(box.hi)), axis=1)))
 
 
 def velocity_profile_sums(frame, box, height, dz, ny):

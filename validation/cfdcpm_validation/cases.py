@@ -46,7 +46,7 @@ GOLDSCHMIDT = Case(
 
 # The quick bed (for tests): the Table 3 beads and inlet in a bed 6 cm wide
 # and 18 cm high, 3 x 6 x 18 cells of 5 x 10 x 10 mm (validation/cases/quick),
-# 3,300 particles: `--quick`, a second of simulated time for the tests.
+# 3,450 particles: `--quick`, a second of simulated time for the tests.
 QUICK = Case(
     name="quick", source="goldschmidt", overlay="quick",
     box=(0.015, 0.06, 0.18), cells=(3, 6, 18),

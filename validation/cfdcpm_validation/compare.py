@@ -39,6 +39,9 @@ def _profile_rms(a, b, zmax=None):
     return rms, err
 
 
+SLACK = 1e-12   # a difference exactly at its bound holds, whatever the rounding
+
+
 def check(candidate, reference, eps_max):
     """Rows: dict(key, what, candidate, reference, difference, error, tolerance, ok, note)."""
     rows = []
@@ -51,32 +54,38 @@ def check(candidate, reference, eps_max):
         if kind == "rel":
             a, b = cs.get(key), rs.get(key)
             if a is None or b is None:
-                row.update(candidate=None, reference=None, difference=None, error=None, ok=None,
-                           note="not measured in one of the runs")
+                row.update(candidate=None, reference=None, difference=None, error=None, ok=False,
+                           note="missing from " + ("the candidate" if a is None else "the reference"))
             else:
                 diff = (a["value"] - b["value"]) / abs(b["value"]) if b["value"] else float("nan")
                 err = np.hypot(a["error"], b["error"]) / abs(b["value"]) if b["value"] else float("nan")
-                measured = np.isfinite(a["value"]) and np.isfinite(b["value"])
-                row.update(candidate=a, reference=b, difference=diff, error=err,
-                           ok=bool(abs(diff) <= tol) if measured else None,
-                           note="relative" if measured else "not measurable in one of the runs (no bubbles?)")
+                fa, fb = np.isfinite(a["value"]), np.isfinite(b["value"])
+                if fa and fb:
+                    ok, note = bool(abs(diff) <= tol + SLACK), "relative"
+                elif not fa and not fb:
+                    ok, note = None, "not measurable in either run (no bubbles?)"
+                else:   # measured in one run only: e.g. bubbles in DEM and none in CPM
+                    ok, note = False, "measured in one run only"
+                row.update(candidate=a, reference=b, difference=diff, error=err, ok=ok, note=note)
         elif kind == "rms":
             if key == "eps_s_z":
                 rms, err = _profile_rms(candidate["profiles"]["eps_s_z"], reference["profiles"]["eps_s_z"], zmax)
                 note = f"slabs up to {zmax:.3f} m"
             else:
+                keys = sorted(k for k in reference["profiles"] if k.startswith("vz_"))
                 vals = [_profile_rms(candidate["profiles"][k], reference["profiles"][k])
-                        for k in candidate["profiles"] if k.startswith("vz_") and k in reference["profiles"]]
-                rms = max(v[0] for v in vals) if vals else float("nan")
-                err = max(v[1] for v in vals) if vals else float("nan")
+                        if k in candidate["profiles"] else (float("nan"), float("nan")) for k in keys]
+                # a height without data in either run makes the whole check fail (NaN)
+                rms = float(np.max([v[0] for v in vals])) if vals else float("nan")
+                err = float(np.max([v[1] for v in vals])) if vals else float("nan")
                 note = "largest over the heights"
             row.update(candidate=None, reference=None, difference=rms, error=err,
-                       ok=bool(np.isfinite(rms) and rms <= tol), note=note)
+                       ok=bool(np.isfinite(rms) and rms <= tol + SLACK), note=note)
         else:   # bound
             a = cs["eps_s_max"]
             limit = eps_max + tol
             row.update(candidate=a, reference=rs["eps_s_max"], difference=a["value"] - limit, error=float("nan"),
-                       ok=bool(a["value"] <= limit), note=f"candidate <= eps_max + {tol} = {limit:.2f}")
+                       ok=bool(a["value"] <= limit + SLACK), note=f"candidate <= eps_max + {tol} = {limit:.2f}")
         rows.append(row)
     return rows
 

@@ -9,7 +9,7 @@ from .readers import ValidationInputError
 
 G = 9.81
 # Bumped when a metric changes, so that cached metrics/<part>.json are redone
-VERSION = 3
+VERSION = 4
 
 
 def scalar(value, error=float("nan"), unit="", method=""):
@@ -59,6 +59,8 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
     out["maps"]["eps_s_std"] = depth_avg.std(axis=0).tolist()
     out["maps"]["cell_size"] = [case.box[1] / cells[1], case.box[2] / cells[2]]
     cell_max = eps_cells.reshape(n, -1).max(axis=1)
+    S["particles_outside_box"] = scalar(max(bed.outside_box(f, box) for f in frames), unit="-",
+                                        method="most particle centres outside the box in one frame (folded into the wall cells)")
     S["eps_s_max"] = scalar(cell_max.max(), unit="-", method="max over cells and frames")
     S["cells_above_eps_max"] = scalar(np.sum(eps_cells > case.eps_max), unit="cell-frames",
                                        method=f"count of cells above eps_max = {case.eps_max}, all frames")
@@ -136,7 +138,7 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
         "count": [int(np.sum(which == i)) for i in range(len(centres))],
         "darton": bubbles.darton_diameter(centres, excess).tolist(),
         "werther": bubbles.werther_diameter(centres, excess).tolist()}
-    size_edges = np.arange(0.0, 0.105, 0.01)
+    size_edges = np.arange(0.0, 0.205, 0.01)
     out["profiles"]["bubble_size_histogram"] = {
         "edges": size_edges.tolist(),
         "per_frame": (np.histogram(d_all, size_edges)[0] / n).tolist() if len(d_all) else [0.0] * (len(size_edges) - 1)}

@@ -32,6 +32,13 @@ class Frame:
 def read_liggghts_vtk(path):
     """Points, then the FIELD arrays of POINT_DATA: {'position': (n,3), name: array}."""
     try:
+        return _read_liggghts_vtk(path)
+    except ValueError as e:   # a number that is not one
+        raise ValidationInputError(f"{path}: cannot read its numbers ({e})")
+
+
+def _read_liggghts_vtk(path):
+    try:
         with open(path) as f:
             text = f.read()
     except OSError as e:
@@ -68,6 +75,8 @@ def read_liggghts_vtk(path):
         vals = np.array(tokens[i:i + count], float)
         if vals.size != count:
             raise ValidationInputError(f"{path}: array '{name}' holds {vals.size} of {count} values (truncated file?)")
+        if ntup != n:
+            raise ValidationInputError(f"{path}: array '{name}' has {ntup} tuples for {n} points")
         out[name] = vals.reshape(ntup, ncomp) if ncomp > 1 else vals
         i += count
     return out
@@ -133,6 +142,13 @@ def _strip_foam_header(text):
 
 
 def read_foam_list(path, width):
+    try:
+        return _read_foam_list(path, width)
+    except ValueError as e:
+        raise ValidationInputError(f"{path}: cannot read its numbers ({e})")
+
+
+def _read_foam_list(path, width):
     """An OpenFOAM ASCII list of scalars (width 1) or of tuples of `width`
     numbers, '(...)' per entry, or the uniform form N{value}. Extra numbers on
     a line (the cell label of v1706 'positions') are dropped."""
@@ -201,7 +217,7 @@ def read_patch_value_average(field_path, patch):
     if not m:
         raise ValidationInputError(f"{field_path}: no patch '{patch}'")
     block = m.group(1)
-    u = re.search(r"\bvalue\s+uniform\s+([-+0-9.eE]+)\s*;", block)
+    u = re.search(r"\bvalue\s+uniform\s+([-+0-9.eE]+)\s*;", block)   # a float by its pattern
     if u:
         return float(u.group(1))
     nu = re.search(r"\bvalue\s+nonuniform\s+List<scalar>\s*(\d+)\s*\((.*?)\)\s*;", block, re.S)

@@ -29,6 +29,7 @@ ROWS = [
     ("eps_s_max", "max cell eps_s", 1, ""),
     ("cells_above_eps_max", "cell-frames above eps_max", 1, ""),
     ("frames_above_eps_max_tol", "frames with a cell above eps_max + 0.01", 1, ""),
+    ("particles_outside_box", "particles outside the box (most in a frame)", 1, ""),
     ("wall_per_simulated_s", "wall s per simulated s", 1, "s"),
     ("cpu_per_simulated_s", "CPU s per simulated s", 1, "s"),
 ]

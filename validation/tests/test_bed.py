@@ -72,6 +72,23 @@ class SlabsAndBedHeight(unittest.TestCase):
             self.assertAlmostEqual(interior.mean() / expected, 1.0, delta=0.02)
 
 
+    def test_dense_bottom_layer_and_a_bubble_do_not_move_the_surface(self):
+        # a bubbling bed's surface spreads the drop from 0.5 to 0 over 3 cm
+        # (centred at 20 cm); a layer of 0.85 on the distributor over one of
+        # 0.35 (CPM's pile-up) and a void of 0.15 at 8-11 cm are steeper
+        z = (np.arange(90) + 0.5) * 0.005
+        prof = 0.5 * np.clip((0.215 - z) / 0.03, 0.0, 1.0)
+        prof[z < 0.005] = 0.85
+        prof[(z > 0.005) & (z < 0.02)] = 0.35
+        prof[(z > 0.08) & (z < 0.11)] = 0.15
+        self.assertAlmostEqual(bed.bed_height(prof, z), 0.2, delta=0.003)
+
+    def test_particles_outside_the_box_are_counted(self):
+        f = Frame(0.0, np.array([[0.0075, 0.075, 0.1], [0.02, 0.2, 0.5], [-0.001, 0.1, 0.1]]), np.zeros((3, 3)),
+                  np.full(3, R), np.ones(3))
+        self.assertEqual(bed.outside_box(f, BOX), 2)
+
+
 class VelocityProfile(unittest.TestCase):
     def test_known_profile_across_the_width(self):
         # v_z = V0 cos(2 pi y / W): up in the centre, down at the walls (|V0| = 0.3 m/s)

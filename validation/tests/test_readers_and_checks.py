@@ -181,10 +181,37 @@ class Tolerances(unittest.TestCase):
             others = [k for k, r in rows.items() if k != key and not r["ok"]]
             self.assertEqual(others, [], f"{key} also broke {others}")
 
-    def test_no_bubbles_is_not_a_pass(self):
+    def test_each_tolerance_holds_just_inside_its_bound(self):
+        ref = fake_metrics()
+        inside = {
+            "bed_height_mean": fake_metrics(height=0.2 * 1.0299),
+            "bed_height_std": fake_metrics(std=0.02 * 0.8501),
+            "bubble_diameter_mean": fake_metrics(d=0.03 * 1.1499),
+            "pressure_drop_mean": fake_metrics(dp=2230 * 0.9801),
+            "eps_s_max": fake_metrics(eps_max=0.6499),
+        }
+        for key, cand in inside.items():
+            rows = {r["key"]: r for r in compare.check(cand, ref, 0.64)}
+            self.assertTrue(rows[key]["ok"], key)
+
+    def test_no_bubbles_in_cpm_where_dem_has_them_is_a_miss(self):
         ref = fake_metrics()
         rows = {r["key"]: r for r in compare.check(fake_metrics(d=float("nan")), ref, 0.64)}
+        self.assertIs(rows["bubble_diameter_mean"]["ok"], False)
+        rows = {r["key"]: r for r in compare.check(fake_metrics(d=float("nan")), fake_metrics(d=float("nan")), 0.64)}
         self.assertIsNone(rows["bubble_diameter_mean"]["ok"])
+
+    def test_a_velocity_height_without_data_fails(self):
+        ref = fake_metrics()
+        for key in ("vz_6cm", "vz_12cm"):
+            cand = fake_metrics()
+            cand["profiles"][key]["value"] = [None] * 15
+            rows = {r["key"]: r for r in compare.check(cand, ref, 0.64)}
+            self.assertIs(rows["vz_profiles"]["ok"], False, key)
+        cand = fake_metrics()
+        del cand["profiles"]["vz_12cm"]
+        rows = {r["key"]: r for r in compare.check(cand, ref, 0.64)}
+        self.assertIs(rows["vz_profiles"]["ok"], False)
 
 
 if __name__ == "__main__":
