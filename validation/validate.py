@@ -214,8 +214,10 @@ def cmd_report(args):
         if m["window"] != m.get("requested_window", m["window"]):
             notes.append(f"- **{LABELS[p]}: window cut short** to {m['window'][0]:g}-{m['window'][1]:g} s "
                          f"(asked {m['requested_window'][0]:g}-{m['requested_window'][1]:g} s): the run ends earlier.")
+    against = [(LABELS[p], compare.check(m, by_part["dem"], case.eps_max)) for p, m in columns
+               if p != "dem" and "dem" in by_part]
     named = [(LABELS[p], m) for p, m in columns]
-    path = report.write(args.out, case, named, checks, precision, snaps, notes)
+    path = report.write(args.out, case, named, checks, precision, snaps, notes, against)
     write_json(os.path.join(args.out, "checks.json"), {"checks": checks, "precision": precision}, default=str)
     print(f"validate.py: wrote {path}")
     bad = {LABELS[p]: all_finite(m) for p, m in columns}

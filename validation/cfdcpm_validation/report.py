@@ -209,8 +209,22 @@ def plot_snapshots(snapshots, times, box, path):
     plt.close(fig)
 
 
-def write(out_dir, case, columns, checks, precision, snapshots, notes):
-    """report.md and plots/ in out_dir. columns: [(name, metrics)]."""
+def _difference(r):
+    """A check's difference as text, with whether it holds."""
+    if r["difference"] is None or (isinstance(r["difference"], float) and not np.isfinite(r["difference"])):
+        return "n/a"
+    if r["kind"] == "rel":
+        text = f"{r['difference']:+.1%}"
+    elif r["kind"] == "rms":
+        text = f"{r['difference']:.3f}"
+    else:
+        text = f"{r['candidate']['value']:.3f}"
+    return text + ("" if r["ok"] else " (**miss**)")
+
+
+def write(out_dir, case, columns, checks, precision, snapshots, notes, against_dem=()):
+    """report.md and plots/ in out_dir. columns: [(name, metrics)];
+    against_dem: [(name, check rows)] of every other column against DEM."""
     plots = os.path.join(out_dir, "plots")
     os.makedirs(plots, exist_ok=True)
     plot_maps(columns, os.path.join(plots, "porosity-maps.png"))
@@ -257,9 +271,20 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes):
         held = [r for r in checks if r["ok"]]
         missed = [r for r in checks if r["ok"] is False]
         lines += ["", f"**{len(held)} of {len(checks)} tolerances hold.**" +
-                  (" Missed: " + "; ".join(f"{r['what']}" for r in missed) + "." if missed else "")]
+                  (" Missed, by: " + "; ".join(f"{r['what']} {_difference(r).replace(' (**miss**)', '')} "
+                                               f"(tolerance {r['tolerance']:g})" for r in missed) + "."
+                   if missed else "")]
     else:
         lines.append("No CPM-SS and DEM columns to compare.")
+    if against_dem:
+        lines += ["", "## Every column against DEM", "",
+                  "The same differences for each column (relative, or RMS for the profiles; for max cell eps_s "
+                  "the column's own value against eps_max + 0.01).", "",
+                  "| metric | tolerance | " + " | ".join(name for name, _ in against_dem) + " |",
+                  "|---|---|" + "---|" * len(against_dem)]
+        for i, (key, what, kind, tol) in enumerate(compare.TOLERANCES):
+            tol_text = f"{tol:.0%}" if kind == "rel" else (f"{tol:g} RMS" if kind == "rms" else f"<= eps_max + {tol:g}")
+            lines.append(f"| {what} | {tol_text} | " + " | ".join(_difference(rows[i]) for _, rows in against_dem) + " |")
     if precision:
         lines += ["", "## Precision of the DEM reference (error bar against half the tolerance)", "",
                   "| metric | relative error (or RMS error) | half the tolerance | enough |", "|---|---|---|---|"]
