@@ -251,7 +251,38 @@ def cmd_reference(args):
         snaps = [(LABELS[part], {t: fr for t in case.snapshots for fr in frames if abs(fr.time - t) < 1e-6})]
         report.plot_snapshots(snaps, list(case.snapshots), case.box, os.path.join(dest, f"{part}-snapshots.png"))
         print(f"validate.py: wrote {path} ({os.path.getsize(path) // 1024} kB)")
+    write_reference_readme(case, dest)
     return 0
+
+
+def write_reference_readme(case, dest):
+    """validation/reference/<case>/README.md: what each file is and where it came from."""
+    lines = [f"# DEM reference results: {case.name}", "",
+             "Reduced by `validation/validate.py reference` (docs/validation.md, \"The DEM reference\"); "
+             "the report uses them when no fresh DEM run is asked for. Do not edit by hand.", ""]
+    for part in ("dem", "dem-fine"):
+        path = os.path.join(dest, f"{part}.json")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            m = json.load(f)
+        prov = m.get("provenance", {})
+        lines += [f"## `{part}.json`: {LABELS[part]}", "",
+                  f"- run: `{prov.get('command', '?')}` (validation/run-part.sh on cases/goldschmidt)",
+                  f"- commit: {prov.get('commit', '?')}",
+                  f"- machine: {prov.get('machine', '?')}; started {prov.get('started', '?')}; "
+                  f"wall time {prov.get('wall_s', '?')} s (the machine was shared with the other columns)",
+                  f"- window: {m['window'][0]:g}-{m['window'][1]:g} s, {m['frames']} frames "
+                  f"every {m['frame_interval']:g} s; metrics version {m.get('version')}"]
+        if "incomplete" in prov:
+            lines.append(f"- **{prov['incomplete']}**")
+        lines += ["", "| metric | value |", "|---|---|"]
+        for key, what, scale, unit in report.ROWS:
+            if key in m["scalars"]:
+                lines.append(f"| {what}{' [' + unit + ']' if unit else ''} | {report._fmt(m['scalars'][key], scale)} |")
+        lines += ["", f"![snapshots]({part}-snapshots.png)", ""]
+    with open(os.path.join(dest, "README.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 def main(argv=None):
