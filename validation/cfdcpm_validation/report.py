@@ -179,15 +179,17 @@ def plot_series(columns, path, span=5.0):
 
 
 def plot_snapshots(snapshots, times, box, path):
-    """snapshots: [(name, {time: Frame or eps_s map})]; particles coloured by v_z,
-    or the depth-averaged solids fraction where only the map is kept."""
+    """snapshots: [(name, {time: Frame or eps_s map})], a row per column and
+    a panel per time; particles coloured by v_z (blue down, red up, +-0.6
+    m/s), or the depth-averaged solids fraction where only the map is kept."""
     aspect = 0.75 * box[2] / box[1]
-    fig, axes = plt.subplots(len(times), len(snapshots),
-                             figsize=(2.2 * len(snapshots) + 0.5, min(2.2 * aspect, 5.0) * len(times) + 0.5),
+    width = 1.6
+    fig, axes = plt.subplots(len(snapshots), len(times),
+                             figsize=(width * len(times) + 0.5, min(width * aspect, 4.5) * len(snapshots) + 0.5),
                              squeeze=False)
     for j, (name, by_time) in enumerate(snapshots):
         for i, t in enumerate(times):
-            ax = axes[i, j]
+            ax = axes[j, i]
             item = by_time.get(t)
             if item is None:
                 ax.text(0.5, 0.5, "not written", ha="center", transform=ax.transAxes)
@@ -196,7 +198,7 @@ def plot_snapshots(snapshots, times, box, path):
                 ax.imshow(eps.T, origin="lower", extent=[0, box[1] * 100, 0, box[2] * 100], vmin=0, vmax=0.65,
                           cmap="Greys")
             else:
-                size = float(np.clip(3000.0 / len(item.radius), 0.4, 4.0))
+                size = float(np.clip(15000.0 / len(item.radius), 0.6, 4.0))
                 ax.scatter(item.position[:, 1] * 100, item.position[:, 2] * 100, s=size, c=item.velocity[:, 2],
                            cmap="turbo", vmin=-0.6, vmax=0.6, linewidths=0)
             ax.set_xlim(0, box[1] * 100)
