@@ -211,6 +211,10 @@ def plot_snapshots(snapshots, times, box, path):
     plt.close(fig)
 
 
+def _tolerance_text(kind, tol):
+    return f"{tol:.0%}" if kind == "rel" else (f"{tol:g} RMS" if kind == "rms" else f"<= eps_max + {tol:g}")
+
+
 def _difference(r):
     """A check's difference as text, with whether it holds."""
     if r["difference"] is None or (isinstance(r["difference"], float) and not np.isfinite(r["difference"])):
@@ -274,7 +278,8 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes, against_d
         missed = [r for r in checks if r["ok"] is False]
         lines += ["", f"**{len(held)} of {len(checks)} tolerances hold.**" +
                   (" Missed, by: " + "; ".join(f"{r['what']} {_difference(r).replace(' (**miss**)', '')} "
-                                               f"(tolerance {r['tolerance']:g})" for r in missed) + "."
+                                               f"(tolerance {_tolerance_text(r['kind'], r['tolerance'])})"
+                                               for r in missed) + "."
                    if missed else "")]
     else:
         lines.append("No CPM-SS and DEM columns to compare.")
@@ -285,7 +290,7 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes, against_d
                   "| metric | tolerance | " + " | ".join(name for name, _ in against_dem) + " |",
                   "|---|---|" + "---|" * len(against_dem)]
         for i, (key, what, kind, tol) in enumerate(compare.TOLERANCES):
-            tol_text = f"{tol:.0%}" if kind == "rel" else (f"{tol:g} RMS" if kind == "rms" else f"<= eps_max + {tol:g}")
+            tol_text = _tolerance_text(kind, tol)
             lines.append(f"| {what} | {tol_text} | " + " | ".join(_difference(rows[i]) for _, rows in against_dem) + " |")
     if precision:
         lines += ["", "## Precision of the DEM reference (error bar against half the tolerance)", "",
