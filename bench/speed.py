@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""The table of bench/speed.sh: wall and CPU seconds per simulated second of
+MPPICFoam, DEM and CPM over their windows, the ratios, CPM's split, peak RSS.
+  speed.py OUT --mppic T0 T1 --dem T0 T1 --cpm T0 T1
+CPM's split comes from cpmFoam's own log (cumulative shares at the window's
+ends); LIGGGHTS' inner parts of the particle step are not timed yet."""
+import argparse
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation"))
+from cfdcpm_validation import readers  # noqa: E402
+
+PROGRESS = re.compile(r"cpmFoam: t = ([0-9.eE+-]+) s, (\d+) coupling steps, [0-9.eE+-]+ steps/s, "
+                      r"([0-9.eE+-]+) s wall per simulated s.*particles (\d+)")
+SPLIT = re.compile(r"cpmFoam: wall time split: particles \(LIGGGHTS\) ([0-9.eE+-]+)%, gas to particles "
+                   r"([0-9.eE+-]+)%, particles to gas ([0-9.eE+-]+)%, gas solver and output ([0-9.eE+-]+)%")
+PARTS = ["particle step (LIGGGHTS)", "gas to particles", "particles to gas", "gas solver and output"]
+
+
+def split_at(log):
+    """{t: (steps, particles, [seconds of each part since the start])} from the progress lines."""
+    out, last = {}, None
+    with open(log, errors="replace") as f:
+        for line in f:
+            m = PROGRESS.search(line)
+            if m:
+                last = (float(m.group(1)), int(m.group(2)), float(m.group(3)), int(m.group(4)))
+                continue
+            s = SPLIT.search(line)
+            if s and last:
+                t, steps, per_s, particles = last
+                wall = per_s * t
+                out[round(t, 6)] = (steps, particles, [float(x) / 100 * wall for x in s.groups()])
+    return out
+
+
+def cpm_split(log, t0, t1):
+    table = split_at(log)
+    a, b = table.get(round(t0, 6)), table.get(round(t1, 6))
+    if not a or not b:
+        return None
+    steps = b[0] - a[0]
+    seconds = [y - x for x, y in zip(a[2], b[2])]
+    return steps, b[1], seconds
+
+
+def rss(path):
+    try:
+        with open(path) as f:
+            return int(f.read().split()[-1]) / 1024.0
+    except (OSError, ValueError, IndexError):
+        return float("nan")
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("out")
+    for k in ("mppic", "dem", "cpm"):
+        p.add_argument("--" + k, type=float, nargs=2, required=True)
+    a = p.parse_args()
+    logs = {"mppic": os.path.join(a.out, "mppic", "log.MPPICFoam"),
+            "dem": os.path.join(a.out, "dem", "CFD", "log.cpmFoam"),
+            "cpm": os.path.join(a.out, "cpm", "CFD", "log.cpmFoam")}
+    names = {"mppic": "MPPICFoam (tutorial)", "dem": "goldschmidt DEM", "cpm": "goldschmidt CPM"}
+    rows = {}
+    for k, log in logs.items():
+        t0, t1 = getattr(a, k)
+        wall, span = readers.wall_per_simulated_second(log, t0, t1)
+        cpu, _ = readers.wall_per_simulated_second(log, t0, t1, which="ExecutionTime")
+        rows[k] = (wall, cpu, span, rss(os.path.join(a.out, k + ".rss")))
+    print(f"\n{'run':<22} {'window [s]':>11} {'wall s/sim s':>13} {'CPU s/sim s':>12} {'peak RSS [MiB]':>15}")
+    for k, (wall, cpu, span, mem) in rows.items():
+        print(f"{names[k]:<22} {span[0]:>5g}-{span[1]:<5g} {wall:>13.1f} {cpu:>12.1f} {mem:>15.0f}")
+    cw, cc = rows["cpm"][0], rows["cpm"][1]
+    print(f"\nratios (wall): MPPICFoam / CPM {rows['mppic'][0] / cw:.1f}x, DEM / CPM {rows['dem'][0] / cw:.1f}x;"
+          f" (CPU): {rows['mppic'][1] / cc:.1f}x, {rows['dem'][1] / cc:.1f}x")
+    s = cpm_split(logs["cpm"], *a.cpm)
+    if s:
+        steps, particles, seconds = s
+        print(f"\nCPM split over {a.cpm[0]:g}-{a.cpm[1]:g} s ({steps} fluid steps, {particles} particles):")
+        print(f"{'part':<26} {'share':>7} {'ns per particle-step':>21} {'ms per fluid step':>18}")
+        total = sum(seconds)
+        for name, sec in zip(PARTS, seconds):
+            print(f"{name:<26} {sec / total:>7.1%} {sec / (steps * particles) * 1e9:>21.0f} {sec / steps * 1e3:>18.3f}")
+    else:
+        print("\nCPM split: no progress lines at the window's ends in the log (logInterval?)")
+
+
+if __name__ == "__main__":
+    main()

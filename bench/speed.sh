@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The speed bench of the speed issue: MPPICFoam's Goldschmidt tutorial, our
+# DEM and our CPM on the Table 3 bed, one after the other on one core, each
+# timed over a window after start-up; prints one table (bench/speed.py).
+#   bench/speed.sh [--mppic T0 T1] [--dem T0 T1] [--cpm T0 T1] [--core N] [--keep]
+# Defaults: MPPICFoam 0.3-0.5 s, DEM 0.1-0.3 s, CPM 0.3-0.5 s (each run ends
+# at its window's end). --core N pins every run to core N (taskset; default 0).
+# Runs go to out/bench-speed/ (the previous one is removed unless --keep).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${CFDCPM_BUILD_DIR:-$root/build}
+mppic=(0.3 0.5); dem=(0.1 0.3); cpm=(0.3 0.5); core=0; keep=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --mppic) mppic=("$2" "$3"); shift 3 ;;
+    --dem) dem=("$2" "$3"); shift 3 ;;
+    --cpm) cpm=("$2" "$3"); shift 3 ;;
+    --core) core=$2; shift 2 ;;
+    --keep) keep=1; shift ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) echo "speed.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ -x "$build/bin/cpmFoam" ] || { echo "speed.sh: no $build/bin/cpmFoam: run scripts/build.sh first" >&2; exit 1; }
+tutorial=/usr/share/doc/openfoam-examples/examples/lagrangian/MPPICFoam/Goldschmidt
+[ -d "$tutorial" ] || { echo "speed.sh: no MPPICFoam tutorial ($tutorial): scripts/setup-deps.sh installs openfoam-examples" >&2; exit 1; }
+out=${CFDCPM_OUT:-$root/out}/bench-speed
+[ "$keep" -eq 1 ] || rm -rf "$out"
+mkdir -p "$out"
+export PATH="$build/bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+export CFDCPM_CASES_COMMON=$root/cases/common CFDCPM_SCRIPTS=$root/scripts
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+pin=()
+command -v taskset >/dev/null && pin=(taskset -c "$core")
+timer=()
+[ -x /usr/bin/time ] && timer=(/usr/bin/time -f "%M" -o)   # peak RSS [kB]
+run() {   # name, then run-part.sh arguments
+  local name=$1; shift
+  echo "speed.sh: $name ($*) on core $core"
+  if [ ${#timer[@]} -gt 0 ]; then
+    "${pin[@]}" "${timer[@]}" "$out/$name.rss" bash "$root/validation/run-part.sh" "$out/$name" "$@" > "$out/$name.log" 2>&1
+  else
+    "${pin[@]}" bash "$root/validation/run-part.sh" "$out/$name" "$@" > "$out/$name.log" 2>&1
+  fi || { echo "speed.sh: $name failed: $out/$name.log" >&2; tail -n 20 "$out/$name.log" >&2; exit 1; }
+}
+run mppic "$tutorial" mppic "${mppic[1]}" "${mppic[1]}"
+run dem "$root/cases/goldschmidt" cpmfoam dem --end "${dem[1]}"
+run cpm "$root/cases/goldschmidt" cpmfoam cpm --end "${cpm[1]}"
+/usr/bin/python3 "$root/bench/speed.py" "$out" --mppic "${mppic[@]}" --dem "${dem[@]}" --cpm "${cpm[@]}"
