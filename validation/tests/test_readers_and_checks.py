@@ -153,6 +153,18 @@ def fake_metrics(height=0.2, std=0.02, d=0.03, dp=2230.0, eps_max=0.63):
                          "vz_12cm": {"y": y, "value": v, "error": [0.005] * 15, "height": 0.12}}}
 
 
+# (metric, fake_metrics argument, its reference value, signed relative tolerance)
+SCALAR_BOUNDS = [("bed_height_mean", "height", 0.2, +0.03), ("bed_height_std", "std", 0.02, -0.15),
+                 ("bubble_diameter_mean", "d", 0.03, +0.15), ("pressure_drop_mean", "dp", 2230.0, -0.02)]
+
+
+def near_bounds(factor):
+    """Candidates at `factor` times each tolerance (> 1: past it, < 1: inside)."""
+    out = {key: fake_metrics(**{arg: ref * (1 + tol * factor)}) for key, arg, ref, tol in SCALAR_BOUNDS}
+    out["eps_s_max"] = fake_metrics(eps_max=0.64 + 0.01 * factor)
+    return out
+
+
 class Tolerances(unittest.TestCase):
     def test_identical_runs_hold_everything(self):
         ref = fake_metrics()
@@ -162,13 +174,7 @@ class Tolerances(unittest.TestCase):
 
     def test_each_tolerance_fails_just_past_its_bound(self):
         ref = fake_metrics()
-        cases = {
-            "bed_height_mean": fake_metrics(height=0.2 * 1.035),
-            "bed_height_std": fake_metrics(std=0.02 * 1.16),
-            "bubble_diameter_mean": fake_metrics(d=0.03 * 0.84),
-            "pressure_drop_mean": fake_metrics(dp=2230 * 1.021),
-            "eps_s_max": fake_metrics(eps_max=0.651),
-        }
+        cases = near_bounds(1.05)
         shifted = fake_metrics()
         shifted["profiles"]["eps_s_z"]["value"] = [v + 0.021 for v in shifted["profiles"]["eps_s_z"]["value"]]
         cases["eps_s_z"] = shifted
@@ -183,14 +189,7 @@ class Tolerances(unittest.TestCase):
 
     def test_each_tolerance_holds_just_inside_its_bound(self):
         ref = fake_metrics()
-        inside = {
-            "bed_height_mean": fake_metrics(height=0.2 * 1.0299),
-            "bed_height_std": fake_metrics(std=0.02 * 0.8501),
-            "bubble_diameter_mean": fake_metrics(d=0.03 * 1.1499),
-            "pressure_drop_mean": fake_metrics(dp=2230 * 0.9801),
-            "eps_s_max": fake_metrics(eps_max=0.6499),
-        }
-        for key, cand in inside.items():
+        for key, cand in near_bounds(0.995).items():
             rows = {r["key"]: r for r in compare.check(cand, ref, 0.64)}
             self.assertTrue(rows[key]["ok"], key)
 
