@@ -246,6 +246,8 @@ def cmd_reference(args):
         run = os.path.join(args.runs, part)
         window = tuple(args.window) if args.window else case.reference_window
         m, frames = run_metrics(run, part, case, window, case.blocks, case.snapshots, args.allow_incomplete)
+        m["provenance"]["contact_model"] = contact_model_lines(os.path.join(run, "DEM", "in.liggghts_dem"))
+        m["provenance"]["grid"] = grid_of(os.path.join(run, "CFD", "system", "blockMeshDict"))
         path = os.path.join(dest, f"{part}.json")
         write_json(path, m, separators=(",", ":"))
         snaps = [(LABELS[part], {t: fr for t in case.snapshots for fr in frames if abs(fr.time - t) < 1e-6})]
@@ -253,6 +255,28 @@ def cmd_reference(args):
         print(f"validate.py: wrote {path} ({os.path.getsize(path) // 1024} kB)")
     write_reference_readme(case, dest)
     return 0
+
+
+def contact_model_lines(script):
+    """The lines of a DEM script that set the contact model, as run."""
+    keep = ("fix m", "pair_style", "fix wall", "timestep")
+    try:
+        with open(script) as f:
+            lines = [" ".join(line.split()) for line in f]
+        return [line for line in lines if line.startswith(keep)]
+    except OSError:
+        return []
+
+
+def grid_of(block_mesh_dict):
+    try:
+        with open(block_mesh_dict) as f:
+            for line in f:
+                if line.startswith("blocks"):
+                    return line.split("(")[3].split(")")[0].strip().replace(" ", " x ")
+    except (OSError, IndexError):
+        pass
+    return "?"
 
 
 def write_reference_readme(case, dest):
@@ -274,8 +298,12 @@ def write_reference_readme(case, dest):
                   f"wall time {prov.get('wall_s', '?')} s (the machine was shared with the other columns)",
                   f"- window: {m['window'][0]:g}-{m['window'][1]:g} s, {m['frames']} frames "
                   f"every {m['frame_interval']:g} s; metrics version {m.get('version')}"]
+        lines.append(f"- grid: {prov.get('grid', '?')} cells, trilinear mapping")
         if "incomplete" in prov:
             lines.append(f"- **{prov['incomplete']}**")
+        if prov.get("contact_model"):
+            lines += ["- contact model, as in the run's `DEM/in.liggghts_dem` (the reason for each value: "
+                      "docs/validation.md, \"The DEM reference\"):", "", "```"] + prov["contact_model"] + ["```"]
         lines += ["", "| metric | value |", "|---|---|"]
         for key, what, scale, unit in report.ROWS:
             if key in m["scalars"]:
