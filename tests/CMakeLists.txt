@@ -289,5 +289,5 @@ if(TARGET cpmFoam)
         [ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo \"run-validation.sh exited $rc\"; exit 1; }; \
         ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_validation_report.py \
         ${_vwork}/validation/quick cpm-ss cpm-hc dem")
-  set_tests_properties(validation_quick_end_to_end PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2)
+  set_tests_properties(validation_quick_end_to_end PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2 COST 500)
 endif()
