@@ -1,4 +1,4 @@
-# cpm-core: the physics of docs/cpm-model-spec.md (sections 3-9) on plain
+# cpm-core: the physics of docs/model.md (sections 3-9) on plain
 # arrays. No LIGGGHTS, OpenFOAM or MPI headers: both adaptors link this.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

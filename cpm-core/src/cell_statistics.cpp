@@ -1,4 +1,4 @@
-// cpm-core: per-cell particle statistics (spec sections 4 and 5).
+// cpm-core: per-cell particle statistics (docs/model.md sections 4 and 5).
 #include "cpm/cell_statistics.hpp"
 
 #include <Eigen/Eigenvalues>

@@ -1,4 +1,4 @@
-// cpm-core: collision velocity update (spec section 7).
+// cpm-core: collision velocity update (docs/model.md section 7).
 #include "cpm/collision.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// cpm-core: drag laws (spec section 3).
+// cpm-core: drag laws (docs/model.md section 3).
 #include "cpm/drag.hpp"
 
 #include <algorithm>

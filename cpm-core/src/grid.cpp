@@ -1,4 +1,4 @@
-// cpm-core: grid and stencils (spec section 4).
+// cpm-core: grid and stencils (docs/model.md section 4).
 #include "cpm/grid.hpp"
 
 #include <algorithm>
@@ -50,7 +50,7 @@ std::size_t Grid::cellOf(const double* p) const {
 
 namespace {
 
-// Mirror of a ghost index one layer beyond a wall (spec section 4, folding).
+// Mirror of a ghost index one layer beyond a wall (docs/model.md section 4, folding).
 inline std::int32_t foldIntoGrid(std::int32_t i, std::int32_t n) {
   if (i < 0) return std::min(-1 - i, n - 1);
   if (i >= n) return std::max(2 * n - 1 - i, 0);

@@ -1,4 +1,4 @@
-// cpm-core: velocity Verlet with implicit drag (spec section 8).
+// cpm-core: velocity Verlet with implicit drag (docs/model.md section 8).
 #include "cpm/integrator.hpp"
 
 namespace cpm {

@@ -1,4 +1,4 @@
-// cpm-core: mapping and interpolation (spec section 4).
+// cpm-core: mapping and interpolation (docs/model.md section 4).
 #include "cpm/mapping.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// cpm-core: particle stress models (spec section 6, paper Table 1).
+// cpm-core: particle stress models (docs/model.md section 6, paper Table 1).
 #include "cpm/stress.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// cpm-core: hard-sphere walls (spec section 9).
+// cpm-core: hard-sphere walls (docs/model.md section 9).
 #include "cpm/walls.hpp"
 
 #include <algorithm>

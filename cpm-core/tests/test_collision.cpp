@@ -1,4 +1,4 @@
-// Part 4: collision velocity update (spec section 7): face gradients, MinMod limiter, direction
+// Part 4: collision velocity update (docs/model.md section 7): face gradients, MinMod limiter, direction
 // condition, Gauss-theorem viscous cell force shared to particles by volume.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Part 5: drag laws (spec section 3). Reference numbers: air (rho_f 1.2, mu_f 1.8e-5), d = 2.5 mm;
+// Part 5: drag laws (docs/model.md section 3). Reference numbers: air (rho_f 1.2, mu_f 1.8e-5), d = 2.5 mm;
 // the Ergun ones are worked out in the comments, the others evaluated term by term from the
 // published formulas independently of this implementation.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Part 1: grid, stencils, mapping with folding, trilinear interpolation (spec section 4).
+// Part 1: grid, stencils, mapping with folding, trilinear interpolation (docs/model.md section 4).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Part 7: velocity Verlet with implicit drag (spec section 8, paper Table 2).
+// Part 7: velocity Verlet with implicit drag (docs/model.md section 8, paper Table 2).
 #include <gtest/gtest.h>
 
 #include <cmath>

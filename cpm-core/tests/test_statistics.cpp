@@ -1,4 +1,4 @@
-// Part 2: per-cell statistics (spec section 5): M, R_cm, V_cm, G, C, grad u_s = G^-1 C, Theta.
+// Part 2: per-cell statistics (docs/model.md section 5): M, R_cm, V_cm, G, C, grad u_s = G^-1 C, Theta.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -152,7 +152,7 @@ TEST(CellStatistics, ThetaAboutLinearFitRemovesTheResolvedShear) {
   fit.theta = ThetaDefinition::AboutLinearFit;
   const double sd = sigma * sigma * std::sqrt(2.0 / (3.0 * n));
   EXPECT_NEAR(statistics(g, p, fit).theta[0], sigma * sigma * (n - 4.0) / n, 4.0 * sd);
-  // the spec's default counts the shear: 1/3 40^2 var(z) on top
+  // the model's (docs/model.md) default counts the shear: 1/3 40^2 var(z) on top
   const double shear = 40.0 * 40.0 * std::pow(0.05 - test::kDiameter, 2) / 12.0 / 3.0;
   EXPECT_NEAR(statistics(g, p).theta[0], sigma * sigma + shear, 0.05 * shear);
 }

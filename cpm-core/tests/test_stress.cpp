@@ -1,4 +1,4 @@
-// Part 3: particle stress models (spec section 6, Table 1, Table 3 defaults).
+// Part 3: particle stress models (docs/model.md section 6, Table 1, Table 3 defaults).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Part 6: hard-sphere walls (spec section 9, eqs. 31-32).
+// Part 6: hard-sphere walls (docs/model.md section 9, eqs. 31-32).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    CFD-CPM: fix cpm (see fix_cpm.h and doc/fix_cpm.txt).
 
-   One LIGGGHTS time step with fix cpm (spec section 8, Table 2):
+   One LIGGGHTS time step with fix cpm (docs/model.md section 8, Table 2):
      initial_integrate  half kick with f(t) (+ implicit drag), drift,
                         walls (so that no atom leaves the box at exchange)
      -- LIGGGHTS: exchange/reneighbour, f(t+dt) from fix gravity & coupling --

@@ -3,7 +3,7 @@
 
    Replaces pair_style gran + fix nve/sphere: the fix integrates the
    particles itself, with collisions from the divergence of a per-cell
-   continuum particle stress (cpm-model-spec.md sections 4-9). A thin
+   continuum particle stress (docs/model.md sections 4-9). A thin
    adaptor: all physics lives in cpm-core (cpm::Stepper); this class hands
    it LIGGGHTS' atom arrays in place, sums the cell statistics over MPI
    ranks, and does the output. Documentation: doc/fix_cpm.txt.

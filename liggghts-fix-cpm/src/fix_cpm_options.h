@@ -14,7 +14,7 @@
 
 namespace cfdcpm {
 
-// Hard-sphere wall parameters, spec section 9, Table 3 defaults. The same
+// Hard-sphere wall parameters, docs/model.md section 9, Table 3 defaults. The same
 // fields as cpm::WallParameters, but this header is seen (through fix_cpm.h
 // and style_fix.h) by LIGGGHTS' own sources, compiled as C++11, so it cannot
 // include cpm-core's C++17 headers; fix_cpm_stepper_options.cpp copies them.
@@ -28,12 +28,12 @@ struct WallOptions {
 enum WallFace { XLO = 0, XHI, YLO, YHI, ZLO, ZHI, NUM_WALL_FACES };
 
 struct FixCpmOptions {
-  // Grid (spec section 4): nx ny nz cells over explicit bounds or the box.
+  // Grid (docs/model.md section 4): nx ny nz cells over explicit bounds or the box.
   std::array<int, 3> cells{{0, 0, 0}};
   bool boundsFromBox = true;
   std::array<double, 6> bounds{{0, 0, 0, 0, 0, 0}};   // xlo xhi ylo yhi zlo zhi
 
-  // Stress model (spec section 6, Table 1; Table 3 defaults).
+  // Stress model (docs/model.md section 6, Table 1; Table 3 defaults).
   std::string stressModel = "ss";       // ss | hc | lun
   double epsMax = 0.64;                 // close packing
   double delta = 1e-7;                  // regularisation of (eps_max - eps_s)
@@ -45,7 +45,7 @@ struct FixCpmOptions {
   double ssEpsMin = 0.5;                // SS: eps_min
   double ssPhiDeg = 28.0;               // SS: internal friction angle [deg]
 
-  // Collision update (spec section 7).
+  // Collision update (docs/model.md section 7).
   double restitution = 0.97;            // e (particle-particle)
   std::string limiter = "absolute";     // absolute | relative | projected | approach
   std::string minMod = "tvd";           // tvd | openfoam

@@ -1,4 +1,4 @@
-"""The spec's section 11 metrics of one run, each over a window with an error
+"""The section 11 metrics (docs/model.md) of one run, each over a window with an error
 bar (statistics.py says which estimator). The result is a plain dict that is
 written as JSON (metrics/<part>.json, and validation/reference/ for DEM).
 """

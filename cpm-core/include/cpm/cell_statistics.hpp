@@ -1,4 +1,4 @@
-// cpm-core: per-cell particle statistics (spec sections 4 and 5).
+// cpm-core: per-cell particle statistics (docs/model.md sections 4 and 5).
 //
 // Two phases, so a parallel caller can sum across ranks in between:
 //   (a) accumulateCellSums(): raw per-cell sums of plain doubles, additive
@@ -50,7 +50,7 @@ constexpr int kCellSumStride = 29;
 
 // Granular temperature estimator, section 5.
 enum class ThetaDefinition {
-  AboutMean,       // Theta = 1/3 <|v - V_cm|^2>, the spec's formula (default)
+  AboutMean,       // Theta = 1/3 <|v - V_cm|^2>, the model's (docs/model.md) formula (default)
   AboutLinearFit,  // [choice] fluctuation about V_cm + grad u_s^T (r - R_cm):
                    // the resolved mean shear is not counted as temperature
 };

@@ -1,4 +1,4 @@
-// cpm-core: collision velocity update (spec section 7, paper eqs. 26-30).
+// cpm-core: collision velocity update (docs/model.md section 7, paper eqs. 26-30).
 //
 // (a) solids-pressure part: face gradient of p_s interpolated to the
 //     particle, du_I = -dt [grad p_s]_i / (rho_p eps_s|_i), limited by

@@ -1,4 +1,4 @@
-// cpm-core: everything (Continuum Particle Model, spec sections 3-9).
+// cpm-core: everything (Continuum Particle Model, docs/model.md sections 3-9).
 #pragma once
 
 #include "cpm/cell_statistics.hpp"

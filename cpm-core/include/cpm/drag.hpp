@@ -1,4 +1,4 @@
-// cpm-core: interphase drag laws (spec section 3).
+// cpm-core: interphase drag laws (docs/model.md section 3).
 //
 // A law returns beta / eps_s [kg/(m^3 s)], the drag per unit particle volume
 // and unit slip velocity, so that the particle coefficient is

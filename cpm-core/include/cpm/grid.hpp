@@ -1,4 +1,4 @@
-// cpm-core: uniform Cartesian grid and the particle stencils of spec section 4.
+// cpm-core: uniform Cartesian grid and the particle stencils of docs/model.md section 4.
 //
 // Cell fields are flat arrays, cell index c = i + nx*(j + ny*k). Vector cell
 // fields are interleaved (3c .. 3c+2), tensors 9c .. 9c+8 row-major.
@@ -58,7 +58,7 @@ class Grid {
   std::array<std::size_t, 3> faceCount_;
 };
 
-// One axis of a particle's stencil (spec section 4).
+// One axis of a particle's stencil (docs/model.md section 4).
 struct AxisStencil {
   // Trilinear pair between cell centres: cells lo and hi with weights
   // (1 - wHi) and wHi. Within half a cell of a wall the missing neighbour is

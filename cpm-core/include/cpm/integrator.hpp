@@ -1,4 +1,4 @@
-// cpm-core: velocity Verlet with implicit drag (spec section 8, paper Table 2).
+// cpm-core: velocity Verlet with implicit drag (docs/model.md section 8, paper Table 2).
 //
 //   1. v(t+dt/2) = [v(t) + dt/(2m) (F_nd(t) + K u_f)] / (1 + K dt/(2m))
 //   2. r(t+dt)   = r(t) + dt v(t+dt/2)

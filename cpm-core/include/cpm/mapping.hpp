@@ -1,5 +1,5 @@
 // cpm-core: mapping (particle -> grid) and interpolation (grid -> particle),
-// spec section 4. One generic scheme for any number of components, so the
+// docs/model.md section 4. One generic scheme for any number of components, so the
 // LIGGGHTS fix and the OpenFOAM coupling map eps_s, U_s and K_c identically.
 #pragma once
 

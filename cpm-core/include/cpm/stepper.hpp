@@ -1,6 +1,6 @@
 // cpm-core: one CPM particle step, sequencing the phase functions.
 //
-// Order of one step (spec sections 8, 4, 5, 6, 7, 9):
+// Order of one step (docs/model.md sections 8, 4, 5, 6, 7, 9):
 //   beginStep   Table 2 steps 1-2: implicit-drag half kick, drift
 //   accumulate  step 3: stencils at the new positions; raw cell sums
 //               (mapped eps_s and U_s, section 5 moments), see cell_statistics.hpp

@@ -1,6 +1,6 @@
-// cpm-core: continuum particle stress models (spec section 6, paper Table 1).
+// cpm-core: continuum particle stress models (docs/model.md section 6, paper Table 1).
 //
-// Convention (spec): sigma_s = p_s I - 2 eps_s mu_s S is compression
+// Convention (docs/model.md): sigma_s = p_s I - 2 eps_s mu_s S is compression
 // positive. A model gives the pressure p_s and the viscous coefficient
 // 2 eps_s mu_s, so the tension-positive deviatoric stress is
 // tau = 2 eps_s mu_s S and the stress force density on the solids is

@@ -1,4 +1,4 @@
-// cpm-core: hard-sphere particle-wall collisions (spec section 9, eqs. 31-32).
+// cpm-core: hard-sphere particle-wall collisions (docs/model.md section 9, eqs. 31-32).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// cpmFoam: gas momentum, volume averaged (spec section 2), semi-implicit drag.
+// cpmFoam: gas momentum, volume averaged (docs/model.md section 2), semi-implicit drag.
 // Model A: -eps_f grad p and div(eps_f tau); Model B: -grad p and div(tau).
 const volScalarField& viscousWeight = pressureWeight;
 

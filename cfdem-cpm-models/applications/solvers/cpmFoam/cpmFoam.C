@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
     CFD-CPM: cpmFoam
 
-    Transient incompressible gas-particle solver: the spec's volume-averaged
+    Transient incompressible gas-particle solver: the model's (docs/model.md) volume-averaged
     gas equations (Model A or B, PISO, semi-implicit drag) with the particles
     in an in-process LIGGGHTS. The same solver and case run CPM (fix cpm,
     one particle step per fluid step) or DEM (pair_style gran, N steps per

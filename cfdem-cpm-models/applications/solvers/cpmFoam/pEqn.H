@@ -1,5 +1,5 @@
 // cpmFoam: PISO pressure correction for the volume-averaged continuity
-// d(eps_f)/dt + div(eps_f u_f) = 0 (spec section 2).
+// d(eps_f)/dt + div(eps_f u_f) = 0 (docs/model.md section 2).
 {
     const volScalarField rAU(1.0/UEqn.A());
     const surfaceScalarField rAUf(fvc::interpolate(rAU));

@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-    CFD-CPM: dragModel -- run-time selectable interphase drag (spec section 3).
+    CFD-CPM: dragModel -- run-time selectable interphase drag (docs/model.md section 3).
 
     Every model is a cpm-core drag law, so the gas solver and fix cpm can
     never disagree on a drag coefficient. Selected in couplingProperties:
@@ -51,7 +51,7 @@ public:
 
     const cpm::DragLaw& law() const { return *law_; }
 
-    //- K_i = V_i beta / eps_s [kg/s] (spec section 3)
+    //- K_i = V_i beta / eps_s [kg/s] (docs/model.md section 3)
     double coefficient(double particleVolume, const cpm::DragInput& in) const
     {
         return law_->particleCoefficient(particleVolume, in);

@@ -128,7 +128,7 @@ void Foam::cpmParticleCloud::pushToParticles
     {
         const cpm::ParticleStencil s = cpm::computeStencil(g, atoms.position.at(i));
         double gas[kGas];
-        cpm::interpolateFixed<kGas>(g, s, gasOnGrid_.data(), gas);   // spec section 4
+        cpm::interpolateFixed<kGas>(g, s, gasOnGrid_.data(), gas);   // docs/model.md section 4
         const double* v = atoms.velocity.at(i);
         const double slip = std::sqrt
         (
@@ -140,13 +140,13 @@ void Foam::cpmParticleCloud::pushToParticles
         in.diameter = 2.0*atoms.radius[i];
         in.fluid = fluid_;
         const double volume = cpm::sphereVolume(atoms.radius[i]);
-        double K = drag_->coefficient(volume, in);                     // spec section 3
+        double K = drag_->coefficient(volume, in);                     // docs/model.md section 3
         double* uf = atoms.fluidVelocity.at(i);
         double* force = atoms.explicitForce.at(i);
         for (direction d = 0; d < 3; ++d)
         {
             uf[d] = gas[d];
-            force[d] = modelType_ == ModelType::A ? -volume*gas[3 + d] : 0.0;   // spec section 2
+            force[d] = modelType_ == ModelType::A ? -volume*gas[3 + d] : 0.0;   // docs/model.md section 2
         }
         if (modelType_ == ModelType::B) K /= std::max(gas[6], minVoidfraction_);
         atoms.dragCoefficient[i] = K;

@@ -11,7 +11,7 @@
       3. LIGGGHTS advances dt_fluid (CPM: 1 step; DEM: N = dt_fluid/dt_DEM);
       4. particles mapped back: eps_s, K_c, K_c U_s and U_s per cell.
 
-    Model A: K_i = V_i beta/eps_s, explicit force -V_i grad p (spec section 2);
+    Model A: K_i = V_i beta/eps_s, explicit force -V_i grad p (docs/model.md section 2);
     Model B: K_i / eps_f, no explicit pressure force (as CFDEM's modelType B).
 \*---------------------------------------------------------------------------*/
 #ifndef cpmParticleCloud_H

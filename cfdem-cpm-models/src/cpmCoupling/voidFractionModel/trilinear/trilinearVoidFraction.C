@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
     CFD-CPM: voidFractionModel trilinear -- cpm-core's inverse-trilinear
-    mapping with folding at walls (spec section 4), identical to fix cpm's.
+    mapping with folding at walls (docs/model.md section 4), identical to fix cpm's.
 \*---------------------------------------------------------------------------*/
 #include "voidFractionModel.H"
 #include "addToRunTimeSelectionTable.H"
