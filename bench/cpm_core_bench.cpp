@@ -7,6 +7,9 @@
 // steps phase by phase; the table gives the median over repeats.
 //
 // usage: cpm_core_bench [--particles N] [--steps S] [--repeats R] [--warmup W] [--stress ss|hc|lun]
+//                       [--sorted yes|no] [--correction both|pressure|viscous|none]
+//                       (sorted:    particles in memory in cell order after the warm-up, default yes; correction: the
+//                       parts of the collision update, as fix cpm's keyword)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -24,6 +27,8 @@ struct Args {
   std::size_t particles = 24750;
   int steps = 20, repeats = 7, warmup = 100;
   std::string stress = "ss";
+  bool sorted = true;
+  std::string correction = "both";
 };
 
 Args parse(int argc, char** argv) {
@@ -35,6 +40,8 @@ Args parse(int argc, char** argv) {
     else if (key == "--repeats") a.repeats = std::atoi(value.c_str());
     else if (key == "--warmup") a.warmup = std::atoi(value.c_str());
     else if (key == "--stress") a.stress = value;
+    else if (key == "--sorted") a.sorted = value != "no";
+    else if (key == "--correction") a.correction = value;
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       std::exit(2);
@@ -67,6 +74,28 @@ Bed packedBed(const cpm::Grid& g, std::size_t n) {
   return b;
 }
 
+// Reorders the particles in memory by the cell that holds them, as
+// LIGGGHTS' atom sort (keyed to the CPM cell size by fix cpm) keeps them.
+void sortInMemory(const cpm::Grid& g, Bed& b) {
+  const std::size_t n = b.radius.size();
+  std::vector<std::size_t> order(n), cell(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    order[i] = i;
+    cell[i] = g.cellOf(&b.x[3 * i]);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return cell[a] < cell[c]; });
+  Bed s;
+  for (std::size_t i : order) {
+    for (int a = 0; a < 3; ++a) {
+      s.x.push_back(b.x[3 * i + a]);
+      s.v.push_back(b.v[3 * i + a]);
+    }
+    s.radius.push_back(b.radius[i]);
+    s.mass.push_back(b.mass[i]);
+  }
+  b = s;
+}
+
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -82,12 +111,15 @@ int main(int argc, char** argv) {
   const cpm::Grid grid({0.0, 0.0, 0.0}, {0.015, 0.15, 0.45}, {3, 15, 45});
   cpm::StepperOptions options;
   options.stressModel = args.stress;
+  options.collision.pressurePart = args.correction == "both" || args.correction == "pressure";
+  options.collision.viscousPart = args.correction == "both" || args.correction == "viscous";
   cpm::Stepper stepper(grid, options, args.particles);
   Bed bed = packedBed(grid, args.particles);
-  const cpm::ParticleArrays p = bed.view();
   cpm::ParticleForcing forcing;
   forcing.gravity = cpm::Vec3(0.0, 0.0, -9.81);
-  for (int s = 0; s < args.warmup; ++s) stepper.step(p, forcing);
+  for (int s = 0; s < args.warmup; ++s) stepper.step(bed.view(), forcing);
+  if (args.sorted) sortInMemory(grid, bed);
+  const cpm::ParticleArrays p = bed.view();
 
   const char* names[] = {"verlet half kick + drift", "map + cell sums", "finalise: statistics, stress, faces",
                          "second kick + collision update", "walls"};
@@ -127,8 +159,8 @@ int main(int argc, char** argv) {
   const auto& eps = stepper.cells().epsS;
   std::printf("cpm_core_bench: %zu particles, grid 3 x 15 x 45 (Table 3 box), stress %s, dt %g s\n", args.particles,
               args.stress.c_str(), options.dt);
-  std::printf("  %d warm-up steps, %d repeats x %d steps; median of repeats; max eps_s %.3f\n", args.warmup,
-              args.repeats, args.steps, *std::max_element(eps.begin(), eps.end()));
+  std::printf("  %d warm-up steps, %d repeats x %d steps; median of repeats; %s in memory; max eps_s %.3f\n",
+              args.warmup, args.repeats, args.steps, args.sorted ? "sorted by cell" : "random order", *std::max_element(eps.begin(), eps.end()));
   std::printf("  last step: %zu limited corrections, %zu wall collisions\n\n", last.limitedCorrections,
               last.wallCollisions);
   std::printf("  %-40s %18s\n", "phase", "ns/particle-step");

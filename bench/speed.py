@@ -3,7 +3,9 @@
 MPPICFoam, DEM and CPM over their windows, the ratios, CPM's split, peak RSS.
   speed.py OUT --mppic T0 T1 --dem T0 T1 --cpm T0 T1
 CPM's split comes from cpmFoam's own log (cumulative shares at the window's
-ends); LIGGGHTS' inner parts of the particle step are not timed yet."""
+ends): the particle step with fix cpm's phases and the rest of LIGGGHTS, the
+two coupling directions, the gas solver with its momentum predictor and
+pressure correctors."""
 import argparse
 import os
 import re
@@ -15,13 +17,19 @@ from cfdcpm_validation import readers  # noqa: E402
 PROGRESS = re.compile(r"cpmFoam: t = ([0-9.eE+-]+) s, (\d+) coupling steps, [0-9.eE+-]+ steps/s, "
                       r"([0-9.eE+-]+) s wall per simulated s.*particles (\d+)")
 SPLIT = re.compile(r"cpmFoam: wall time split: particles \(LIGGGHTS\) ([0-9.eE+-]+)%, gas to particles "
-                   r"([0-9.eE+-]+)%, particles to gas ([0-9.eE+-]+)%, gas solver and output ([0-9.eE+-]+)%")
+                   r"([0-9.eE+-]+)%, particles to gas ([0-9.eE+-]+)%, gas solver and output ([0-9.eE+-]+)%"
+                   r"(?: \(momentum ([0-9.eE+-]+)%, pressure ([0-9.eE+-]+)%\))?")
+PARTICLE_SPLIT = re.compile(r"cpmFoam: particle step split \(fix cpm on rank 0\):(.*)")
+PART = re.compile(r" ([^,]+?) ([0-9.eE+-]+)%,?")
 PARTS = ["particle step (LIGGGHTS)", "gas to particles", "particles to gas", "gas solver and output"]
+GAS_PARTS = ["momentum predictor", "pressure correctors"]
 
 
 def split_at(log):
-    """{t: (steps, particles, [seconds of each part since the start])} from the progress lines."""
-    out, last = {}, None
+    """{t: (steps, particles, [(name, seconds since the start, depth)])} from the progress lines:
+    depth 0 the four parts of a coupling step, depth 1 the parts of the particle step
+    (fix cpm's phases) and of the gas solver."""
+    out, last, pending = {}, None, None
     with open(log, errors="replace") as f:
         for line in f:
             m = PROGRESS.search(line)
@@ -32,7 +40,20 @@ def split_at(log):
             if s and last:
                 t, steps, per_s, particles = last
                 wall = per_s * t
-                out[round(t, 6)] = (steps, particles, [float(x) / 100 * wall for x in s.groups()])
+                g = [float(x) if x is not None else None for x in s.groups()]
+                rows = [(PARTS[0], g[0] / 100 * wall, 0)]
+                pending = (round(t, 6), steps, particles, wall, rows, g)
+                out[round(t, 6)] = (steps, particles, rows + [(n, v / 100 * wall, 0) for n, v in zip(PARTS[1:], g[1:4])]
+                                    + ([(n, v / 100 * wall, 1) for n, v in zip(GAS_PARTS, g[4:6])] if g[4] is not None else []))
+                continue
+            ps = PARTICLE_SPLIT.search(line)
+            if ps and pending:
+                key, steps, particles, wall, rows, g = pending
+                inner = [(n.strip(), float(v) / 100 * wall, 1) for n, v in PART.findall(ps.group(1))]
+                gas = [(n, v / 100 * wall, 1) for n, v in zip(GAS_PARTS, g[4:6])] if g[4] is not None else []
+                out[key] = (steps, particles, rows + inner + [(n, v / 100 * wall, 0) for n, v in zip(PARTS[1:], g[1:4])]
+                            + gas)
+                pending = None
     return out
 
 
@@ -42,8 +63,9 @@ def cpm_split(log, t0, t1):
     if not a or not b:
         return None
     steps = b[0] - a[0]
-    seconds = [y - x for x, y in zip(a[2], b[2])]
-    return steps, b[1], seconds
+    before = {name: sec for name, sec, _ in a[2]}
+    rows = [(name, sec - before.get(name, 0.0), depth) for name, sec, depth in b[2]]
+    return steps, b[1], rows
 
 
 def rss(path):
@@ -66,6 +88,8 @@ def main():
     names = {"mppic": "MPPICFoam (tutorial)", "dem": "goldschmidt DEM", "cpm": "goldschmidt CPM"}
     rows = {}
     for k, log in logs.items():
+        if not os.path.exists(log):
+            continue   # not run (speed.sh --runs)
         t0, t1 = getattr(a, k)
         wall, span = readers.wall_per_simulated_second(log, t0, t1)
         cpu, _ = readers.wall_per_simulated_second(log, t0, t1, which="ExecutionTime")
@@ -73,17 +97,21 @@ def main():
     print(f"\n{'run':<22} {'window [s]':>11} {'wall s/sim s':>13} {'CPU s/sim s':>12} {'peak RSS [MiB]':>15}")
     for k, (wall, cpu, span, mem) in rows.items():
         print(f"{names[k]:<22} {span[0]:>5g}-{span[1]:<5g} {wall:>13.1f} {cpu:>12.1f} {mem:>15.0f}")
-    cw, cc = rows["cpm"][0], rows["cpm"][1]
-    print(f"\nratios (wall): MPPICFoam / CPM {rows['mppic'][0] / cw:.1f}x, DEM / CPM {rows['dem'][0] / cw:.1f}x;"
-          f" (CPU): {rows['mppic'][1] / cc:.1f}x, {rows['dem'][1] / cc:.1f}x")
+    if all(k in rows for k in logs):
+        cw, cc = rows["cpm"][0], rows["cpm"][1]
+        print(f"\nratios (wall): MPPICFoam / CPM {rows['mppic'][0] / cw:.1f}x, DEM / CPM {rows['dem'][0] / cw:.1f}x;"
+              f" (CPU): {rows['mppic'][1] / cc:.1f}x, {rows['dem'][1] / cc:.1f}x")
+    if "cpm" not in rows:
+        return
     s = cpm_split(logs["cpm"], *a.cpm)
     if s:
-        steps, particles, seconds = s
+        steps, particles, rows = s
         print(f"\nCPM split over {a.cpm[0]:g}-{a.cpm[1]:g} s ({steps} fluid steps, {particles} particles):")
-        print(f"{'part':<26} {'share':>7} {'ns per particle-step':>21} {'ms per fluid step':>18}")
-        total = sum(seconds)
-        for name, sec in zip(PARTS, seconds):
-            print(f"{name:<26} {sec / total:>7.1%} {sec / (steps * particles) * 1e9:>21.0f} {sec / steps * 1e3:>18.3f}")
+        print(f"{'part':<48} {'share':>7} {'ns per particle-step':>21} {'ms per fluid step':>18}")
+        total = sum(sec for _, sec, depth in rows if depth == 0)
+        for name, sec, depth in rows:
+            label = ("  " * depth) + name
+            print(f"{label:<48} {sec / total:>7.1%} {sec / (steps * particles) * 1e9:>21.1f} {sec / steps * 1e3:>18.3f}")
     else:
         print("\nCPM split: no progress lines at the window's ends in the log (logInterval?)")
 

@@ -2,14 +2,14 @@
 # The speed bench of the speed issue: MPPICFoam's Goldschmidt tutorial, our
 # DEM and our CPM on the Table 3 bed, one after the other on one core, each
 # timed over a window after start-up; prints one table (bench/speed.py).
-#   bench/speed.sh [--mppic T0 T1] [--dem T0 T1] [--cpm T0 T1] [--core N] [--keep]
+#   bench/speed.sh [--mppic T0 T1] [--dem T0 T1] [--cpm T0 T1] [--core N] [--keep] [--runs "mppic dem cpm"]
 # Defaults: MPPICFoam 0.3-0.5 s, DEM 0.1-0.3 s, CPM 0.3-0.5 s (each run ends
 # at its window's end). --core N pins every run to core N (taskset; default 0).
 # Runs go to out/bench-speed/ (the previous one is removed unless --keep).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${CFDCPM_BUILD_DIR:-$root/build}
-mppic=(0.3 0.5); dem=(0.1 0.3); cpm=(0.3 0.5); core=0; keep=0
+mppic=(0.3 0.5); dem=(0.1 0.3); cpm=(0.3 0.5); core=0; keep=0; runs="mppic dem cpm"
 while [ $# -gt 0 ]; do
   case "$1" in
     --mppic) mppic=("$2" "$3"); shift 3 ;;
@@ -17,6 +17,7 @@ while [ $# -gt 0 ]; do
     --cpm) cpm=("$2" "$3"); shift 3 ;;
     --core) core=$2; shift 2 ;;
     --keep) keep=1; shift ;;
+    --runs) runs=$2; shift 2 ;;
     -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) echo "speed.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -43,7 +44,12 @@ run() {   # name, then run-part.sh arguments
     "${pin[@]}" bash "$root/validation/run-part.sh" "$out/$name" "$@" > "$out/$name.log" 2>&1
   fi || { echo "speed.sh: $name failed: $out/$name.log" >&2; tail -n 20 "$out/$name.log" >&2; exit 1; }
 }
-run mppic "$tutorial" mppic "${mppic[1]}" "${mppic[1]}"
-run dem "$root/cases/goldschmidt" cpmfoam dem --end "${dem[1]}"
-run cpm "$root/cases/goldschmidt" cpmfoam cpm --end "${cpm[1]}"
+for r in $runs; do
+  case "$r" in
+    mppic) run mppic "$tutorial" mppic "${mppic[1]}" "${mppic[1]}" ;;
+    dem) run dem "$root/cases/goldschmidt" cpmfoam dem --end "${dem[1]}" ;;
+    cpm) run cpm "$root/cases/goldschmidt" cpmfoam cpm --end "${cpm[1]}" ;;
+    *) echo "speed.sh: --runs: unknown run '$r' (mppic, dem, cpm)" >&2; exit 2 ;;
+  esac
+done
 /usr/bin/python3 "$root/bench/speed.py" "$out" --mppic "${mppic[@]}" --dem "${dem[@]}" --cpm "${cpm[@]}"

@@ -18,7 +18,12 @@ target_include_directories(cpm_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(cpm_core PUBLIC Eigen3::Eigen)
 target_compile_features(cpm_core PUBLIC cxx_std_17)
-set_target_properties(cpm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden: each library that links cpm-core (libliggghts.so, libcpmCoupling.so,
+# cpmFoam) keeps its own copy, so calls inside it are direct and the compiler
+# may inline them (with default visibility -fPIC makes every call
+# interposable, through the PLT, and resolved to whichever copy loads first).
+set_target_properties(cpm_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(cpm_core PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 

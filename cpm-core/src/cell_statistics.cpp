@@ -55,6 +55,15 @@ void accumulateCellSums(const Grid& grid, const ParticleStencil* stencils, const
   }
 }
 
+void accumulateCellSums(const Grid& grid, const ParticleArrays& p, double* sums, const std::uint32_t* order) {
+  clearCellSums(sums, grid.numCells());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::size_t i = order ? order[k] : k;
+    const double* r = p.position.at(i);
+    accumulateParticle(grid, computeStencil(grid, r), r, p.velocity.at(i), p.mass[i], sphereVolume(p.radius[i]), sums);
+  }
+}
+
 Mat3 regularisedInverse(const Mat3& g, double eigenvalueFloor, double maxCondition, int* rank) {
   Eigen::SelfAdjointEigenSolver<Mat3> eig;
   eig.computeDirect(g);

@@ -171,6 +171,7 @@ void CollisionFieldStorage::pack(const Grid& grid, const CellFields& cells, cons
       out[1 + a] = cells.solidsVelocity[3 * c + a];
       out[4 + a] = cells.viscousForce[3 * c + a] * perVolume;
     }
+    out[7] = 0.0;   // padding
   }
   for (int a = 0; a < 3; ++a) {
     face[a].resize(kCollisionFaceStride * grid.numFaces(a));
@@ -189,12 +190,15 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
   interpolateFixed<kCollisionCellStride>(grid, s, fields.cell, atParticle);
   ParticleCollision out;
   if (options.pressurePart) {
-    Vec3 gradP = Vec3::Zero(), gradEps = Vec3::Zero();
-    for (int a = 0; a < 3; ++a)   // section 7a: [grad p_s]_i and [grad eps_s]_i from the faces
+    Vec3 gradP, gradEps;
+    for (int a = 0; a < 3; ++a) {   // section 7a: [grad p_s]_i and [grad eps_s]_i from the faces
+      double pair[kCollisionFaceStride] = {0.0, 0.0};   // d p_s / d x_a, d eps_s / d x_a
       forEachFaceNode(grid, s, a, [&](std::size_t f, double w) {
-        gradP[a] += w * fields.face[a][2 * f];
-        gradEps[a] += w * fields.face[a][2 * f + 1];
+        addScaled<kCollisionFaceStride>(pair, w, fields.face[a] + kCollisionFaceStride * f);
       });
+      gradP[a] = pair[0];
+      gradEps[a] = pair[1];
+    }
     const double epsAtParticle = std::max(atParticle[0], 1e-12);
     const double density = mass / volume;
     const Vec3 duI = -dt * gradP / (density * epsAtParticle);   // eq. 26
@@ -209,6 +213,25 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
   if (options.viscousPart)   // eqs. 29-30: du_II = dt F_i / m_i, F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell)
     out.viscousChange = dt * volume / mass * Vec3(atParticle[4], atParticle[5], atParticle[6]);
   return out;
+}
+
+CollisionCounts applyCollisionUpdates(const Grid& grid, const CollisionFields& fields, const ParticleArrays& p,
+                                      const std::uint32_t* order, const double* vHalf, double dt,
+                                      const CollisionOptions& options, bool correctedPosition) {
+  CollisionCounts counts;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::size_t i = order ? order[k] : k;
+    double* r = p.position.at(i);
+    auto u = mutableVec(p.velocity, i);
+    const ParticleCollision c =
+        collisionUpdate(grid, computeStencil(grid, r), fields, u, p.mass[i], sphereVolume(p.radius[i]), dt, options);
+    u += c.pressureChange + c.viscousChange;   // eq. 21: u^{n+1} = u' + du_I' + du_II
+    counts.limited += c.limited;
+    counts.wrongDirection += c.wrongDirection;
+    if (correctedPosition)   // eq. 20 [choice]: r^{n+1} = r^n + dt u^{n+1} = r_drifted + dt (u^{n+1} - v(t+dt/2))
+      for (int a = 0; a < 3; ++a) r[a] += dt * (u[a] - vHalf[3 * i + a]);
+  }
+  return counts;
 }
 
 }  // namespace cpm

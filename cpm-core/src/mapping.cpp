@@ -41,6 +41,4 @@ void mapSolidsFraction(const Grid& grid, const ParticleStencil* stencils, ConstS
   for (std::size_t c = 0; c < grid.numCells(); ++c) epsS[c] *= invCellVolume;
 }
 
-double sphereVolume(double radius) { return 4.0 / 3.0 * M_PI * radius * radius * radius; }
-
 }  // namespace cpm

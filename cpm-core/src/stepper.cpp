@@ -18,16 +18,14 @@ Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t pa
 }
 
 void Stepper::reserve(std::size_t n) {
-  stencils_.reserve(n);
-  volume_.reserve(n);
+  homeCell_.reserve(n);
   halfStepVelocity_.reserve(3 * n);
   order_.reserve(n);
 }
 
 void Stepper::ensureCapacity(std::size_t n) {
-  if (n > stencils_.capacity()) reserve(n + n / 4);   // headroom for atoms migrating in
-  stencils_.resize(n);
-  volume_.resize(n);
+  if (n > homeCell_.capacity()) reserve(n + n / 4);   // headroom for atoms migrating in
+  homeCell_.resize(n);
   halfStepVelocity_.resize(3 * n);
   order_.resize(n);
 }
@@ -36,9 +34,9 @@ void Stepper::ensureCapacity(std::size_t n) {
 // fields are then visited nearly in memory order.
 void Stepper::sortByHomeCell(std::size_t n) {
   std::fill(cellStart_.begin(), cellStart_.end(), 0u);
-  for (std::size_t i = 0; i < n; ++i) ++cellStart_[stencils_[i].homeCell + 1];
+  for (std::size_t i = 0; i < n; ++i) ++cellStart_[homeCell_[i] + 1];
   for (std::size_t c = 0; c < grid_.numCells(); ++c) cellStart_[c + 1] += cellStart_[c];
-  for (std::size_t i = 0; i < n; ++i) order_[cellStart_[stencils_[i].homeCell]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) order_[cellStart_[homeCell_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 void Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing) {
@@ -49,10 +47,10 @@ void Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing)
 
 void Stepper::accumulate(const ParticleArrays& p) {
   ensureCapacity(p.size());
-  computeStencils(grid_, asConst(p.position), stencils_.data());   // section 4
-  for (std::size_t i = 0; i < p.size(); ++i) volume_[i] = sphereVolume(p.radius[i]);
+  // the home cell is the stencil's (section 4): Grid::cellOf clamps as computeStencil does
+  for (std::size_t i = 0; i < p.size(); ++i) homeCell_[i] = static_cast<std::uint32_t>(grid_.cellOf(p.position.at(i)));
   sortByHomeCell(p.size());
-  accumulateCellSums(grid_, stencils_.data(), p, {volume_.data(), p.size()}, cellSums_.data(), order_.data());   // section 5 (a)
+  accumulateCellSums(grid_, p, cellSums_.data(), order_.data());   // sections 4, 5 (a)
 }
 
 void Stepper::finalise() {
@@ -75,23 +73,14 @@ void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forci
 }
 
 StepReport Stepper::applyCollisions(const ParticleArrays& p) {
+  // The positions are still those of accumulate(), hence the same stencils;
+  // v(t+dt/2) was recorded by finishVerlet().
+  const CollisionCounts counts =
+      applyCollisionUpdates(grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(), options_.dt,
+                            options_.collision, options_.positionUpdate == PositionUpdate::Corrected);
   StepReport report;
-  const double* vHalf = halfStepVelocity_.data();   // recorded by finishVerlet()
-  const CollisionFields fields = collisionFields_.view();
-  const double dt = options_.dt;
-  const bool corrected = options_.positionUpdate == PositionUpdate::Corrected;
-  for (std::uint32_t i : order_) {
-    auto u = mutableVec(p.velocity, i);
-    const ParticleCollision c =
-        collisionUpdate(grid_, stencils_[i], fields, u, p.mass[i], volume_[i], dt, options_.collision);
-    u += c.pressureChange + c.viscousChange;   // eq. 21: u^{n+1} = u' + du_I' + du_II
-    report.limitedCorrections += c.limited;
-    report.wrongDirection += c.wrongDirection;
-    if (corrected) {   // eq. 20 [choice]: r^{n+1} = r^n + dt u^{n+1} = r_drifted + dt (u^{n+1} - v(t+dt/2))
-      double* r = p.position.at(i);
-      for (int a = 0; a < 3; ++a) r[a] += dt * (u[a] - vHalf[3 * i + a]);
-    }
-  }
+  report.limitedCorrections = counts.limited;
+  report.wrongDirection = counts.wrongDirection;
   return report;
 }
 

@@ -181,23 +181,47 @@ cpm::ParticleForcing FixCPM::particleForcing()
   return forcing;
 }
 
-void FixCPM::initial_integrate(int)
+const char *FixCPM::phaseName(int phase)
 {
-  const cpm::ParticleArrays p = particleArrays();
-  stepper_->beginStep(p, particleForcing());   // Table 2 steps 1-2
-  // An atom drifted past a wall would be lost at the next exchange.
-  stepWallCollisions_ = stepper_->applyWalls(p);
+  static const char *names[NUM_PHASES] = {"kick and drift", "walls", "cell sums", "cell fields", "collision update"};
+  return phase >= 0 && phase < NUM_PHASES ? names[phase] : "?";
 }
 
+FixCPM::Clock::time_point FixCPM::lap(int phase, Clock::time_point since)
+{
+  const Clock::time_point now = Clock::now();
+  phaseSeconds_[phase] += std::chrono::duration<double>(now - since).count();
+  return now;
+}
+
+void FixCPM::initial_integrate(int)
+{
+  auto t = Clock::now();
+  const cpm::ParticleArrays p = particleArrays();
+  stepper_->beginStep(p, particleForcing());   // Table 2 steps 1-2
+  t = lap(KICK_DRIFT, t);
+  // An atom drifted past a wall would be lost at the next exchange.
+  stepWallCollisions_ = stepper_->applyWalls(p);
+  lap(WALLS, t);
+}
+
+// Stepper::endStep's parts one by one, to time them.
 void FixCPM::final_integrate()
 {
+  auto t = Clock::now();
   const cpm::ParticleArrays p = particleArrays();
   stepper_->accumulate(p);          // section 4/5 (a): sums of the local atoms
   sumCellStatisticsOverRanks();     // cells cut by a processor boundary
+  t = lap(CELL_SUMS, t);
   stepper_->finalise();             // sections 5 (b), 6, 7 cell fields
   stopIfCellSumsNotFinite();        // before any particle is updated from them
-  const cpm::StepReport report = stepper_->endStep(p, particleForcing());
-  updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
+  t = lap(CELL_FIELDS, t);
+  stepper_->finishVerlet(p, particleForcing());             // Table 2 step 5
+  const cpm::StepReport report = stepper_->applyCollisions(p);   // section 7 and the position
+  t = lap(COLLISIONS, t);
+  const std::size_t walls = stepper_->applyWalls(p);        // section 9
+  lap(WALLS, t);
+  updateGlobalOutput(report.limitedCorrections, walls + stepWallCollisions_);
   writeCellFieldsIfDue();
 }
 

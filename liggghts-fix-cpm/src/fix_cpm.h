@@ -17,6 +17,8 @@ FixStyle(cpm,FixCPM)
 #ifndef LMP_FIX_CPM_H
 #define LMP_FIX_CPM_H
 
+#include <array>
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -46,6 +48,12 @@ class FixCPM : public Fix {
   const double *gridLo() const { return gridLo_; }
   const double *gridHi() const { return gridHi_; }
 
+  // Wall seconds spent in each phase of the fix since it was created, for
+  // the coupling's log and bench/speed.sh (docs/fix_cpm.md, "Timing").
+  enum Phase { KICK_DRIFT = 0, WALLS, CELL_SUMS, CELL_FIELDS, COLLISIONS, NUM_PHASES };
+  static const char *phaseName(int phase);
+  const std::array<double, NUM_PHASES> &phaseSeconds() const { return phaseSeconds_; }
+
  private:
   cfdcpm::FixCpmOptions options_;
   double gridLo_[3], gridHi_[3];   // grid bounds actually used
@@ -59,6 +67,11 @@ class FixCPM : public Fix {
   double maxEpsS_, meanTheta_;
   double limitedCorrections_, wallCollisions_;
   long stepWallCollisions_;            // wall collisions found in initial_integrate
+
+  using Clock = std::chrono::steady_clock;
+  std::array<double, NUM_PHASES> phaseSeconds_{};
+  // adds the time since `since` to phase and returns now
+  Clock::time_point lap(int phase, Clock::time_point since);
 
   void resolveGridBounds();
   void useCellSizeForAtomSorting();

@@ -124,6 +124,11 @@ void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double
 void accumulateCellSums(const Grid& grid, const ParticleStencil* stencils, const ParticleArrays& particles,
                         ConstScalarView volume, double* sums, const std::uint32_t* order = nullptr);
 
+// The same sums with each particle's stencil and volume computed on the fly
+// in the loop (nothing per particle is stored or read back): the stepper's
+// hot loop. order as above (nullptr: 0 .. n-1).
+void accumulateCellSums(const Grid& grid, const ParticleArrays& particles, double* sums, const std::uint32_t* order);
+
 // Statistics of one cell from its kCellSumStride sums; cellCentre is x_c,
 // minCellEdge the smallest cell edge (for the spread threshold).
 CellStatistics finaliseCell(const double* cellSums, const Vec3& cellCentre, double minCellEdge,

@@ -99,10 +99,11 @@ void viscousCellForces(const Grid& grid, const double* viscousStress, const doub
 
 // Everything the per-particle update reads, packed so that one pass over the
 // 8 corners (and one per face axis) fetches it all:
-//  cell[7c .. 7c+6]   = eps_s, U_s (3), F_c / (eps_s,c V_cell) (3)   (eq. 29 per unit particle volume:
-//                       F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell), so that sum_i F_i = sum_c F_c)
+//  cell[8c .. 8c+6]   = eps_s, U_s (3), F_c / (eps_s,c V_cell) (3)   (eq. 29 per unit particle volume:
+//                       F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell), so that sum_i F_i = sum_c F_c);
+//                       8c+7 = 0, padding: 8 doubles per cell interpolate as 4 SSE2 pairs
 //  face[a][2f, 2f+1]  = d p_s / d x_a, d eps_s / d x_a on face f of axis a
-constexpr int kCollisionCellStride = 7;
+constexpr int kCollisionCellStride = 8;
 constexpr int kCollisionFaceStride = 2;
 struct CollisionFields {
   const double* cell = nullptr;
@@ -128,5 +129,18 @@ struct ParticleCollision {
 ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, const CollisionFields& fields,
                                   const Vec3& velocity, double mass, double volume, double dt,
                                   const CollisionOptions& options);
+
+// collisionUpdate for every particle, in the order order[0 .. n) (the
+// stepper's home-cell order; nullptr: 0 .. n-1), each with the stencil of
+// its position: u^{n+1} = u' + du_I' + du_II (eq. 21) and, with
+// correctedPosition, r^{n+1} = r + dt (u^{n+1} - v(t+dt/2)) (eq. 20), where
+// halfStepVelocity holds v(t+dt/2) (3 per particle). One loop in this file,
+// so that the per-particle functions inline into it.
+struct CollisionCounts {
+  std::size_t limited = 0, wrongDirection = 0;
+};
+CollisionCounts applyCollisionUpdates(const Grid& grid, const CollisionFields& fields, const ParticleArrays& particles,
+                                      const std::uint32_t* order, const double* halfStepVelocity, double dt,
+                                      const CollisionOptions& options, bool correctedPosition);
 
 }  // namespace cpm

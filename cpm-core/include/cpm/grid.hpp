@@ -7,6 +7,7 @@
 //     faceIndex(a, i, j, k) = i + (nx+dx)*(j + (ny+dy)*k),  d = unit vector of a.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -41,9 +42,17 @@ class Grid {
   Vec3 cellCentre(std::size_t c) const;
 
   // Index along axis of the cell holding coordinate x (clamped into the grid).
-  int cellCoordinate(int axis, double x) const;
+  // The same expression as the stencils' (detail::axisStencil): a point
+  // within an ulp of a face lands in the same cell on both sides of the coupling.
+  int cellCoordinate(int axis, double x) const {
+    const double s = (x - lo_[axis]) * invH_[axis];
+    if (!(s > 0.0)) return 0;   // also a NaN
+    return s >= n_[axis] ? n_[axis] - 1 : static_cast<int>(s);
+  }
   // Cell holding point p (clamped into the grid).
-  std::size_t cellOf(const double* p) const;
+  std::size_t cellOf(const double* p) const {
+    return index(cellCoordinate(0, p[0]), cellCoordinate(1, p[1]), cellCoordinate(2, p[2]));
+  }
 
   std::size_t numFaces(int axis) const { return faceCount_[axis]; }
   std::size_t faceIndex(int axis, int i, int j, int k) const {
@@ -78,50 +87,109 @@ struct ParticleStencil {
   std::int32_t homeCell = 0;   // c of the cell holding the particle centre (section 5)
 };
 
-// Stencil of point p (p is clamped into the grid first).
-ParticleStencil computeStencil(const Grid& grid, const double* p);
+namespace detail {
+
+// Mirror of a ghost index one layer beyond a wall (docs/model.md section 4, folding).
+inline std::int32_t foldIntoGrid(std::int32_t i, std::int32_t n) {
+  if (i < 0) return std::min(-1 - i, n - 1);
+  if (i >= n) return std::max(2 * n - 1 - i, 0);
+  return i;
+}
+
+// floor(t) for |t| < 2^31, exact, without the libm call (t >= -1 here).
+inline std::int32_t floorToInt(double t) {
+  const std::int32_t truncated = static_cast<std::int32_t>(t);
+  return truncated - (t < truncated);
+}
+
+inline AxisStencil axisStencil(double x, double lo, double invH, std::int32_t n) {
+  AxisStencil a;
+  double s = (x - lo) * invH;   // in cell units, clamped into the grid (a NaN goes to 0)
+  if (!(s > 0.0)) s = 0.0;
+  if (s > n) s = n;
+  a.cell = std::min(static_cast<std::int32_t>(s), n - 1);
+  a.frac = s - a.cell;
+  // Trilinear between centres (centre of cell i sits at s = i + 1/2).
+  const double t = s - 0.5;
+  const std::int32_t below = floorToInt(t);   // in [-1, n-1]
+  a.wHi = t - below;
+  a.lo = foldIntoGrid(below, n);
+  a.hi = foldIntoGrid(below + 1, n);
+  return a;
+}
+
+}  // namespace detail
+
+// Stencil of point p (p is clamped into the grid first). Inline: every
+// particle loop of both adaptors computes one per particle and step.
+inline ParticleStencil computeStencil(const Grid& grid, const double* p) {
+  ParticleStencil s;
+  for (int a = 0; a < 3; ++a) s.axis[a] = detail::axisStencil(p[a], grid.lo(a), grid.inverseSpacing(a), grid.cells(a));
+  s.homeCell = static_cast<std::int32_t>(grid.index(s.axis[0].cell, s.axis[1].cell, s.axis[2].cell));
+  return s;
+}
 // Stencils for all positions, into out[0 .. positions.n).
 void computeStencils(const Grid& grid, ConstVec3View positions, ParticleStencil* out);
 
-// Calls f(cell, weight) for the 8 corners of the trilinear stencil; the
-// weights are in [0, 1] and sum to 1 (folded corners repeat a cell).
+// Calls f(cell, weight) for the 8 corners of the trilinear stencil, corner
+// c = bx + 2 by + 4 bz (bx: 0 = lo, 1 = hi along x); the weights are in
+// [0, 1] and sum to 1 (folded corners repeat a cell). Weight (wx wy) wz,
+// index i + nx (j + ny k) as Grid::index, with the x-y products shared.
 template <class F>
 inline void forEachCorner(const Grid& grid, const ParticleStencil& s, F&& f) {
   const AxisStencil &ax = s.axis[0], &ay = s.axis[1], &az = s.axis[2];
-  const std::int32_t xs[2] = {ax.lo, ax.hi}, ys[2] = {ay.lo, ay.hi}, zs[2] = {az.lo, az.hi};
-  const double wx[2] = {1.0 - ax.wHi, ax.wHi}, wy[2] = {1.0 - ay.wHi, ay.wHi}, wz[2] = {1.0 - az.wHi, az.wHi};
-  for (int c = 0; c < 8; ++c) {
-    const int bx = c & 1, by = (c >> 1) & 1, bz = (c >> 2) & 1;
-    f(grid.index(xs[bx], ys[by], zs[bz]), wx[bx] * wy[by] * wz[bz]);
-  }
+  const std::size_t nx = static_cast<std::size_t>(grid.cells(0)), nxy = nx * static_cast<std::size_t>(grid.cells(1));
+  const std::size_t x0 = static_cast<std::size_t>(ax.lo), x1 = static_cast<std::size_t>(ax.hi);
+  const std::size_t y0 = nx * ay.lo, y1 = nx * ay.hi, z0 = nxy * az.lo, z1 = nxy * az.hi;
+  const double wx0 = 1.0 - ax.wHi, wx1 = ax.wHi, wy0 = 1.0 - ay.wHi, wy1 = ay.wHi;
+  const double wz0 = 1.0 - az.wHi, wz1 = az.wHi;
+  const double w00 = wx0 * wy0, w10 = wx1 * wy0, w01 = wx0 * wy1, w11 = wx1 * wy1;
+  f(x0 + y0 + z0, w00 * wz0);
+  f(x1 + y0 + z0, w10 * wz0);
+  f(x0 + y1 + z0, w01 * wz0);
+  f(x1 + y1 + z0, w11 * wz0);
+  f(x0 + y0 + z1, w00 * wz1);
+  f(x1 + y0 + z1, w10 * wz1);
+  f(x0 + y1 + z1, w01 * wz1);
+  f(x1 + y1 + z1, w11 * wz1);
 }
 
 // Calls f(face, weight) for the 8 face nodes that interpolate a field stored
 // on the faces normal to `axis` (a face gradient component): linear between
 // the two faces of the home cell along `axis`, trilinear between cell
-// centres along the other two axes. Weights are in [0, 1] and sum to 1.
+// centres along the other two axes. Weights are in [0, 1] and sum to 1;
+// node order and products as forEachCorner's, index as Grid::faceIndex.
 template <class F>
 inline void forEachFaceNode(const Grid& grid, const ParticleStencil& s, int axis, F&& f) {
-  std::int32_t idx[3][2];
+  std::size_t idx[3][2];
   double w[3][2];
   for (int a = 0; a < 3; ++a) {
     const AxisStencil& as = s.axis[a];
     if (a == axis) {
-      idx[a][0] = as.cell;
-      idx[a][1] = as.cell + 1;
+      idx[a][0] = static_cast<std::size_t>(as.cell);
+      idx[a][1] = static_cast<std::size_t>(as.cell) + 1;
       w[a][0] = 1.0 - as.frac;
       w[a][1] = as.frac;
     } else {
-      idx[a][0] = as.lo;
-      idx[a][1] = as.hi;
+      idx[a][0] = static_cast<std::size_t>(as.lo);
+      idx[a][1] = static_cast<std::size_t>(as.hi);
       w[a][0] = 1.0 - as.wHi;
       w[a][1] = as.wHi;
     }
   }
-  for (int c = 0; c < 8; ++c) {
-    const int bx = c & 1, by = (c >> 1) & 1, bz = (c >> 2) & 1;
-    f(grid.faceIndex(axis, idx[0][bx], idx[1][by], idx[2][bz]), w[0][bx] * w[1][by] * w[2][bz]);
-  }
+  const std::size_t ex = static_cast<std::size_t>(grid.cells(0)) + (axis == 0);
+  const std::size_t exy = ex * (static_cast<std::size_t>(grid.cells(1)) + (axis == 1));
+  const std::size_t x0 = idx[0][0], x1 = idx[0][1], y0 = ex * idx[1][0], y1 = ex * idx[1][1];
+  const std::size_t z0 = exy * idx[2][0], z1 = exy * idx[2][1];
+  const double w00 = w[0][0] * w[1][0], w10 = w[0][1] * w[1][0], w01 = w[0][0] * w[1][1], w11 = w[0][1] * w[1][1];
+  f(x0 + y0 + z0, w00 * w[2][0]);
+  f(x1 + y0 + z0, w10 * w[2][0]);
+  f(x0 + y1 + z0, w01 * w[2][0]);
+  f(x1 + y1 + z0, w11 * w[2][0]);
+  f(x0 + y0 + z1, w00 * w[2][1]);
+  f(x1 + y0 + z1, w10 * w[2][1]);
+  f(x0 + y1 + z1, w01 * w[2][1]);
+  f(x1 + y1 + z1, w11 * w[2][1]);
 }
 
 }  // namespace cpm

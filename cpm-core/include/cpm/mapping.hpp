@@ -3,11 +3,31 @@
 // LIGGGHTS fix and the OpenFOAM coupling map eps_s, U_s and K_c identically.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 #include "cpm/grid.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace cpm {
+
+// acc[k] += w * v[k] for k < N: in SSE2 pairs where the target has them (every
+// x86-64), else one by one. Each element gets the same multiply and add
+// either way, so the results are bit-identical; the compiler does not pair
+// these by itself when acc and v may alias.
+template <int N>
+inline void addScaled(double* acc, double w, const double* v) {
+  int k = 0;
+#if defined(__SSE2__)
+  const __m128d wPair = _mm_set1_pd(w);
+  for (; k + 2 <= N; k += 2)
+    _mm_storeu_pd(acc + k, _mm_add_pd(_mm_loadu_pd(acc + k), _mm_mul_pd(wPair, _mm_loadu_pd(v + k))));
+#endif
+  for (; k < N; ++k) acc[k] += w * v[k];
+}
 
 // Interpolation, section 4: trilinear from the 8 surrounding cell centres,
 // wall-side (zero-gradient) values within half a cell of a wall.
@@ -20,15 +40,15 @@ template <int NComp>
 inline void interpolateFixed(const Grid& grid, const ParticleStencil& s, const double* field, double* out) {
   for (int k = 0; k < NComp; ++k) out[k] = 0.0;
   forEachCorner(grid, s, [&](std::size_t c, double w) {   // section 4, trilinear
-    const double* v = field + c * NComp;
-    for (int k = 0; k < NComp; ++k) out[k] += w * v[k];
+    addScaled<NComp>(out, w, field + c * NComp);
   });
 }
 template <int NComp, int Stride>
 inline void mapFixed(const Grid& grid, const ParticleStencil& s, const double* values, double* cellSums) {
+  double v[NComp];   // a local copy: the sums never overwrite the values
+  for (int k = 0; k < NComp; ++k) v[k] = values[k];
   forEachCorner(grid, s, [&](std::size_t c, double w) {   // section 4, inverse trilinear with folding
-    double* sum = cellSums + c * Stride;
-    for (int k = 0; k < NComp; ++k) sum[k] += w * values[k];
+    addScaled<NComp>(cellSums + c * Stride, w, v);
   });
 }
 
@@ -47,7 +67,8 @@ void mapComponents(const Grid& grid, const ParticleStencil& s, const double* val
 void mapSolidsFraction(const Grid& grid, const ParticleStencil* stencils, ConstScalarView particleVolume,
                        double* epsS);
 
-// Particle volume 4/3 pi r^3.
-double sphereVolume(double radius);
+// Particle volume 4/3 pi r^3 (inline: the hot loops compute it per particle
+// rather than store it).
+inline double sphereVolume(double radius) { return 4.0 / 3.0 * M_PI * radius * radius * radius; }
 
 }  // namespace cpm

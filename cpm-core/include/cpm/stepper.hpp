@@ -98,8 +98,10 @@ class Stepper {
   FaceVectorField pressureGradient_, epsGradient_;
   CollisionFieldStorage collisionFields_;
   std::size_t viscousCapped_ = 0;
-  std::vector<ParticleStencil> stencils_;   // per particle, at the drifted positions
-  std::vector<double> volume_;              // V_i
+  // Per particle only the home cell is stored: the stencils and volumes are
+  // recomputed where they are used (cheaper than writing and re-reading
+  // ~100 bytes per particle; the same function of the same position).
+  std::vector<std::uint32_t> homeCell_;     // at the drifted positions
   std::vector<double> halfStepVelocity_;    // v(t+dt/2), for the corrected position update
   std::vector<std::uint32_t> order_;        // particle indices sorted by home cell (cache locality)
   std::vector<std::uint32_t> cellStart_;    // counting-sort offsets, numCells + 1

@@ -16,6 +16,8 @@
 #include "constrainHbyA.H"
 #include "OFstream.H"
 
+#include <chrono>
+
 #include "cpmMpiSession.H"
 #include "cpmParticleCloud.H"
 #include "patchPressure.H"
@@ -86,12 +88,15 @@ int main(int argc, char *argv[])
             // d(eps_f)/dt of this step, used by UEqn, every pEqn and the continuity error
             const volScalarField ddtVoidfraction(fvc::ddt(voidfraction));
 
+            const auto momentumStart = std::chrono::steady_clock::now();
             #include "UEqn.H"
+            const auto pressureStart = std::chrono::steady_clock::now();
 
             while (piso.correct())
             {
                 #include "pEqn.H"
             }
+            cloud.addGasSolverTime(momentumStart, pressureStart, std::chrono::steady_clock::now());
 
             #include "continuityErrors.H"
 

@@ -24,6 +24,9 @@
 #include "cpm/views.hpp"
 
 #include <array>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace Foam
 {
@@ -70,6 +73,10 @@ public:
 
     //- The grid of the script's fix cpm (false: the script has none, DEM)
     virtual bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const = 0;
+
+    //- Wall seconds of the particle step's parts since the start, for the
+    //  log (fix cpm's phases; empty where the script has no fix cpm)
+    virtual std::vector<std::pair<std::string, double>> particleStepParts() const { return {}; }
 };
 
 } // End namespace Foam

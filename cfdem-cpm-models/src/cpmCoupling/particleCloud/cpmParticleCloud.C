@@ -12,7 +12,7 @@
 
 namespace
 {
-constexpr int kGas = 7;       // u_f (3), grad p (3), eps_f
+constexpr int kGas = 8;       // u_f (3), grad p (3), eps_f, 0 (padding: 4 SSE2 pairs per cell)
 constexpr int kMapped = 8;    // V, K, K u (3), V u (3)
 }
 
@@ -42,6 +42,8 @@ Foam::cpmParticleCloud::cpmParticleCloud
     pushSeconds_(0),
     particleSeconds_(0),
     mapSeconds_(0),
+    momentumSeconds_(0),
+    pressureSeconds_(0),
     simStart_(mesh.time().value())
 {
     const word type(couplingDict.get<word>("modelType"));
@@ -109,18 +111,19 @@ void Foam::cpmParticleCloud::pushToParticles
 {
     // grad p is kinematic (p/rho_f), as in OpenFOAM's incompressible solvers
     const scalar rho = fluid_.density;
-    std::vector<double> local(kGas*mesh_.nCells());
+    gasLocal_.resize(kGas*mesh_.nCells());
     forAll(U, celli)
     {
-        double* v = &local[kGas*celli];
+        double* v = &gasLocal_[kGas*celli];
         for (direction d = 0; d < 3; ++d)
         {
             v[d] = U[celli][d];
             v[3 + d] = rho*gradp[celli][d];
         }
         v[6] = voidfraction[celli];
+        v[7] = 0;
     }
-    grid_.gather(local.data(), kGas, gasOnGrid_);
+    grid_.gather(gasLocal_.data(), kGas, gasOnGrid_);
 
     const cpm::Grid& g = grid_.grid();
     localParticles atoms = exchange_->particles();
@@ -164,23 +167,28 @@ void Foam::cpmParticleCloud::mapToGrid
 {
     localParticles atoms = exchange_->particles();
     const std::size_t n = atoms.size();
-    perParticle_.assign(kMapped*n, 0.0);
-    List<point> where(n);
+    // members, not locals: no allocation in a step with as many atoms as the last
+    perParticle_.resize(kMapped*n);
+    where_.setSize(label(n));
     for (std::size_t i = 0; i < n; ++i)
     {
         const double* x = atoms.position.at(i);
-        where[i] = point(x[0], x[1], x[2]);
+        where_[i] = point(x[0], x[1], x[2]);
     }
-    labelList cells;
-    locate_->locate(where, cells);
+    locate_->locate(where_, cellOfParticle_);
     label outside = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (cells[i] < 0) { ++outside; continue; }   // counted, not mapped
+        double* out = &perParticle_[kMapped*i];
+        if (cellOfParticle_[i] < 0)   // counted, not mapped
+        {
+            ++outside;
+            std::fill(out, out + kMapped, 0.0);
+            continue;
+        }
         const double V = cpm::sphereVolume(atoms.radius[i]);
         const double K = atoms.dragCoefficient[i];
         const double* u = atoms.velocity.at(i);
-        double* out = &perParticle_[kMapped*i];
         out[0] = V;
         out[1] = K;
         for (direction d = 0; d < 3; ++d)
@@ -289,5 +297,17 @@ void Foam::cpmParticleCloud::log(const Time& runTime, bool force)
     Info<< "cpmFoam: wall time split: particles (LIGGGHTS) " << share*particleSeconds_
         << "%, gas to particles " << share*pushSeconds_ << "%, particles to gas " << share*mapSeconds_
         << "%, gas solver and output " << 100.0 - share*(particleSeconds_ + pushSeconds_ + mapSeconds_)
-        << "%" << endl;
+        << "% (momentum " << share*momentumSeconds_ << "%, pressure " << share*pressureSeconds_ << "%)" << endl;
+    const auto parts = exchange_->particleStepParts();
+    if (!parts.empty())
+    {
+        double inFix = 0;
+        Info<< "cpmFoam: particle step split (fix cpm on rank 0):";
+        for (const auto& part : parts)
+        {
+            Info<< " " << part.first.c_str() << " " << share*part.second << "%,";
+            inFix += part.second;
+        }
+        Info<< " rest of LIGGGHTS (run set-up; comm; output) " << share*(particleSeconds_ - inFix) << "%" << endl;
+    }
 }

@@ -48,15 +48,20 @@ private:
     autoPtr<dataExchangeModel> exchange_;
     label particleSteps_;   // particle steps per coupling step
 
-    std::vector<double> gasOnGrid_;     // 7 per cell: u_f, grad p [Pa/m], eps_f
+    // Work buffers, kept between steps so that a step allocates nothing
+    std::vector<double> gasLocal_;      // 8 per local cell: u_f, grad p [Pa/m], eps_f, 0
+    std::vector<double> gasOnGrid_;     // the same on the global grid
     std::vector<double> perParticle_;   // 8 per atom: V, K, K u, V u
     std::vector<double> cellSums_;      // 8 per cell
+    List<point> where_;                 // atom positions, for the locate model
+    labelList cellOfParticle_;          // its answer
 
     // bookkeeping for the log
     double initialParticles_, lostParticles_;
     label outsideMesh_, couplingSteps_;
     std::chrono::steady_clock::time_point wallStart_;
     double pushSeconds_, particleSeconds_, mapSeconds_;   // where the coupling step's time goes
+    double momentumSeconds_, pressureSeconds_;            // the gas solver's parts (addGasSolverTime)
     scalar simStart_;
 
     void checkCpmGridIsMesh() const;
@@ -85,6 +90,19 @@ public:
         const volVectorField& U, const volVectorField& gradp,
         volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
     );
+
+    //- The solver's momentum predictor ran from momentumStart to
+    //  pressureStart, its pressure correctors from there to end (for the log)
+    void addGasSolverTime
+    (
+        std::chrono::steady_clock::time_point momentumStart,
+        std::chrono::steady_clock::time_point pressureStart,
+        std::chrono::steady_clock::time_point end
+    )
+    {
+        momentumSeconds_ += std::chrono::duration<double>(pressureStart - momentumStart).count();
+        pressureSeconds_ += std::chrono::duration<double>(end - pressureStart).count();
+    }
 
     //- Every logInterval coupling steps, at write times and when forced:
     //  time, speed, ETA, particle counts, wall-time split

@@ -104,22 +104,41 @@ public:
 
     double totalParticles() const override { return double(lmp_->atom->natoms); }
 
-    bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const override
+    //- The script's fix cpm (nullptr: none, DEM)
+    const LAMMPS_NS::FixCPM* cpmFix() const
     {
         LAMMPS_NS::Modify* modify = lmp_->modify;
         for (int f = 0; f < modify->nfix; ++f)
         {
-            const auto* cpmFix = dynamic_cast<const LAMMPS_NS::FixCPM*>(modify->fix[f]);
-            if (!cpmFix) continue;
-            for (int d = 0; d < 3; ++d)
-            {
-                cells[d] = cpmFix->options().cells[d];
-                lo[d] = cpmFix->gridLo()[d];
-                hi[d] = cpmFix->gridHi()[d];
-            }
-            return true;
+            const auto* found = dynamic_cast<const LAMMPS_NS::FixCPM*>(modify->fix[f]);
+            if (found) return found;
         }
-        return false;
+        return nullptr;
+    }
+
+    bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const override
+    {
+        const LAMMPS_NS::FixCPM* fix = cpmFix();
+        if (!fix) return false;
+        for (int d = 0; d < 3; ++d)
+        {
+            cells[d] = fix->options().cells[d];
+            lo[d] = fix->gridLo()[d];
+            hi[d] = fix->gridHi()[d];
+        }
+        return true;
+    }
+
+    std::vector<std::pair<std::string, double>> particleStepParts() const override
+    {
+        std::vector<std::pair<std::string, double>> parts;
+        const LAMMPS_NS::FixCPM* fix = cpmFix();
+        if (!fix) return parts;
+        for (int k = 0; k < LAMMPS_NS::FixCPM::NUM_PHASES; ++k)
+        {
+            parts.emplace_back(LAMMPS_NS::FixCPM::phaseName(k), fix->phaseSeconds()[k]);
+        }
+        return parts;
     }
 };
 
