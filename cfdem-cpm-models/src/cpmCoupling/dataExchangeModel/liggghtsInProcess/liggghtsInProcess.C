@@ -3,8 +3,14 @@
     the solver's processes, on MPI_COMM_WORLD (OpenFOAM's world), with the
     same ranks: each rank reads and writes only its own atoms.
 
-    The first run is "run N"; later ones are "run N pre no post no", which
-    skips LIGGGHTS' per-run set-up (as CFDEM does).
+    The first run is "run N" (LIGGGHTS' full set-up). Later ones advance the
+    integrator directly, as one open-ended run: CFDEM's "run N pre no post
+    no" still re-initialises the output, prints two thermo lines and a
+    "Loop time" summary and reduces the timers over the ranks at every
+    coupling step, which for CPM's single particle step per fluid step cost
+    about as much as the step's walls, kicks and cell fields together
+    (docs/cpmFoam.md, "Speed"). Dumps and thermo output come at the steps the
+    script asks for.
 \*---------------------------------------------------------------------------*/
 #include "dataExchangeModel.H"
 #include "addToRunTimeSelectionTable.H"
@@ -16,7 +22,9 @@
 #include "lammps.h"
 #include "input.h"
 #include "atom.h"
+#include "integrate.h"
 #include "modify.h"
+#include "output.h"
 #include "update.h"
 #include "fix.h"
 #include "fix_cpm.h"
@@ -28,6 +36,9 @@ class liggghtsInProcess : public dataExchangeModel
 {
     LAMMPS_NS::LAMMPS* lmp_;
     bool firstRun_;
+
+    //- Length of the open-ended run after the first (1e12 steps)
+    static constexpr LAMMPS_NS::bigint openEndedSteps = 1000000000000LL;
 
     LAMMPS_NS::Fix* property(const char* name, const char* kind) const
     {
@@ -81,10 +92,29 @@ public:
 
     void run(label nSteps) override
     {
-        std::string cmd = "run " + std::to_string(nSteps);
-        if (!firstRun_) cmd += " pre no post no";
-        firstRun_ = false;
-        lmp_->input->one(cmd.c_str());
+        LAMMPS_NS::Update* update = lmp_->update;
+        if (firstRun_)
+        {
+            firstRun_ = false;
+            lmp_->input->one(("run " + std::to_string(nSteps)).c_str());
+            // From here on one open-ended run: the output schedule (dumps,
+            // thermo) is set once for steps far beyond any coupled run.
+            update->laststep = update->endstep = update->ntimestep + openEndedSteps;
+            lmp_->output->setup(0);
+            return;
+        }
+        // What "run N pre no post no" does, without the output set-up and
+        // the Finish summary of every call (see the header comment).
+        update->nsteps = int(nSteps);
+        update->firststep = update->beginstep = update->ntimestep;
+        if (update->ntimestep + nSteps > update->laststep)
+        {
+            FatalErrorInFunction
+                << "the open-ended LIGGGHTS run reached its last step " << update->laststep
+                << exit(FatalError);
+        }
+        update->integrate->run(int(nSteps));
+        update->integrate->cleanup();
     }
 
     localParticles particles() override
