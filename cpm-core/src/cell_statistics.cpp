@@ -19,15 +19,21 @@ void clearCellSums(double* sums, std::size_t numCells) {
   std::fill(sums, sums + kCellSumStride * numCells, 0.0);
 }
 
-void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double* r, const double* u, double mass,
-                        double volume, double* sums) {
+namespace {
+
+// Mapped part, section 4 / eq. 18: volume, mass and momentum with weights w_ic.
+inline void addMapped(const Grid& grid, const ParticleStencil& s, const double* u, double mass, double volume,
+                      double* sums) {
   using namespace cellsum;
-  // Mapped part, section 4 / eq. 18: volume, mass and momentum with weights w_ic.
   const double mapped[5] = {volume, mass, mass * u[0], mass * u[1], mass * u[2]};
   mapFixed<5, kCellSumStride>(grid, s, mapped, sums + kMappedVolume);
+}
 
-  // Statistics part, section 5: moments about the home cell's centre.
-  double* cell = sums + static_cast<std::size_t>(s.homeCell) * kCellSumStride;
+// Statistics part, section 5: moments about the home cell's centre, added to
+// cell[kMass .. kVelocitySquared] (the home cell's sums, or a copy of them).
+inline void addStatistics(const Grid& grid, const ParticleStencil& s, const double* r, const double* u, double mass,
+                          double* cell) {
+  using namespace cellsum;
   double d[3];
   for (int a = 0; a < 3; ++a) d[a] = r[a] - grid.cellCentreCoordinate(a, s.axis[a].cell);
   cell[kMass] += mass;
@@ -46,6 +52,14 @@ void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double
   cell[kVelocitySquared] += mass * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
 }
 
+}  // namespace
+
+void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double* r, const double* u, double mass,
+                        double volume, double* sums) {
+  addMapped(grid, s, u, mass, volume, sums);
+  addStatistics(grid, s, r, u, mass, sums + static_cast<std::size_t>(s.homeCell) * kCellSumStride);
+}
+
 void accumulateCellSums(const Grid& grid, const ParticleStencil* stencils, const ParticleArrays& p,
                         ConstScalarView volume, double* sums, const std::uint32_t* order) {
   clearCellSums(sums, grid.numCells());
@@ -57,11 +71,35 @@ void accumulateCellSums(const Grid& grid, const ParticleStencil* stencils, const
 
 void accumulateCellSums(const Grid& grid, const ParticleArrays& p, double* sums, const std::uint32_t* order) {
   clearCellSums(sums, grid.numCells());
+  // A cell's statistics entries take only the particles whose centre it
+  // holds. In home-cell order (the stepper's) those come one after another:
+  // their sums are kept in `run`, which starts at 0 as the cleared sums do,
+  // and added to the cell once, when the next cell starts. The additions are
+  // then the same, in the same order, as accumulateParticle's (in any other
+  // order the result is the same sums, rounded differently).
+  double run[kCellSumStride] = {};   // the layout of a cell's sums; entries kMass .. kVelocitySquared used
+  std::int64_t runCell = -1;
+  const auto flush = [&]() {
+    if (runCell < 0) return;
+    double* cell = sums + static_cast<std::size_t>(runCell) * kCellSumStride;
+    for (int k = cellsum::kMass; k <= cellsum::kVelocitySquared; ++k) {
+      cell[k] += run[k];
+      run[k] = 0.0;
+    }
+  };
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::size_t i = order ? order[k] : k;
     const double* r = p.position.at(i);
-    accumulateParticle(grid, computeStencil(grid, r), r, p.velocity.at(i), p.mass[i], sphereVolume(p.radius[i]), sums);
+    const double* u = p.velocity.at(i);
+    const ParticleStencil s = computeStencil(grid, r);
+    addMapped(grid, s, u, p.mass[i], sphereVolume(p.radius[i]), sums);
+    if (s.homeCell != runCell) {
+      flush();
+      runCell = s.homeCell;
+    }
+    addStatistics(grid, s, r, u, p.mass[i], run);
   }
+  flush();
 }
 
 Mat3 regularisedInverse(const Mat3& g, double eigenvalueFloor, double maxCondition, int* rank) {
