@@ -102,7 +102,32 @@ void accumulateCellSums(const Grid& grid, const ParticleArrays& p, double* sums,
   flush();
 }
 
+namespace {
+
+// True when every eigenvalue of the symmetric g exceeds `bound` by a clear
+// margin: g - 2 bound I positive definite (Sylvester: its leading minors
+// are positive). lambda_max <= trace(g) for a positive semi-definite g, so
+// with bound = max(floor, trace / maxCondition) every direction is resolved
+// and the eigen-decomposition below would keep all three; the margin of a
+// factor 2 lies far beyond its round-off, so both paths always agree.
+bool clearlyFullRank(const Mat3& g, double bound) {
+  const double s = 2.0 * bound;
+  const double a = g(0, 0) - s, b = g(1, 1) - s, c = g(2, 2) - s;
+  const double minor2 = a * b - g(0, 1) * g(1, 0);
+  const double det = a * (b * c - g(1, 2) * g(2, 1)) - g(0, 1) * (g(1, 0) * c - g(1, 2) * g(2, 0)) +
+                     g(0, 2) * (g(1, 0) * g(2, 1) - b * g(2, 0));
+  return a > 0.0 && minor2 > 0.0 && det > 0.0;
+}
+
+}  // namespace
+
 Mat3 regularisedInverse(const Mat3& g, double eigenvalueFloor, double maxCondition, int* rank) {
+  // The common case (a cell with particles spread in 3D) without the
+  // eigen-decomposition: the same exact inverse it would return.
+  if (clearlyFullRank(g, std::max(eigenvalueFloor, g.trace() / maxCondition))) {
+    if (rank) *rank = 3;
+    return g.inverse();
+  }
   Eigen::SelfAdjointEigenSolver<Mat3> eig;
   eig.computeDirect(g);
   const Vec3 lambda = eig.eigenvalues();   // ascending

@@ -17,6 +17,30 @@ Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t pa
   reserve(particleCapacity);
 }
 
+namespace {
+template <class T>
+std::size_t bytesOf(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t Stepper::particleBufferBytes() const {
+  return bytesOf(homeCell_) + bytesOf(halfStepVelocity_) + bytesOf(order_);
+}
+
+std::size_t Stepper::cellBufferBytes() const {
+  std::size_t bytes = bytesOf(cellSums_) + bytesOf(cellStart_) + bytesOf(collisionFields_.cell);
+  for (const auto* field : {&cells_.epsS, &cells_.solidsVelocity, &cells_.bulkDensity, &cells_.mass, &cells_.count,
+                            &cells_.centreOfMass, &cells_.meanVelocity, &cells_.velocityGradient, &cells_.theta,
+                            &cells_.pressure, &cells_.strainRate, &cells_.viscousCoefficient, &cells_.viscousStress,
+                            &cells_.viscousForce})
+    bytes += bytesOf(*field);
+  for (int a = 0; a < 3; ++a)
+    bytes += bytesOf(pressureGradient_.component[a]) + bytesOf(epsGradient_.component[a]) +
+             bytesOf(collisionFields_.face[a]);
+  return bytes;
+}
+
 void Stepper::reserve(std::size_t n) {
   homeCell_.reserve(n);
   halfStepVelocity_.reserve(3 * n);

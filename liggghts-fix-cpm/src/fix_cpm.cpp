@@ -37,7 +37,9 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-enum OutputIndex { MAX_EPS_S = 0, MEAN_THETA, LIMITED_CORRECTIONS, WALL_COLLISIONS, NUM_OUTPUTS };
+// f_ID[1..4] the step's flow numbers, f_ID[5..9] the phases' wall seconds
+enum OutputIndex { MAX_EPS_S = 0, MEAN_THETA, LIMITED_CORRECTIONS, WALL_COLLISIONS, FIRST_PHASE_SECONDS,
+                   NUM_OUTPUTS = FIRST_PHASE_SECONDS + FixCPM::NUM_PHASES };
 }
 
 FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg)
@@ -146,6 +148,7 @@ void FixCPM::setup(int)
   sumCellStatisticsOverRanks();
   stepper_->finalise();
   updateGlobalOutput(0, 0);
+  printMemory();
 }
 
 cpm::ParticleArrays FixCPM::particleArrays() const
@@ -267,7 +270,9 @@ void FixCPM::updateGlobalOutput(long limited, long walls)
 }
 
 // f_ID[1] max cell eps_s, [2] mass-weighted mean cell Theta [m^2/s^2],
-// [3] limited pressure corrections and [4] wall collisions in the last step.
+// [3] limited pressure corrections and [4] wall collisions in the last step;
+// [5..9] wall seconds on this rank since the fix was made in kick and drift,
+// walls, cell sums, cell fields and collision update (phaseSeconds()).
 double FixCPM::compute_vector(int n)
 {
   switch (n) {
@@ -275,7 +280,9 @@ double FixCPM::compute_vector(int n)
     case MEAN_THETA: return meanTheta_;
     case LIMITED_CORRECTIONS: return limitedCorrections_;
     case WALL_COLLISIONS: return wallCollisions_;
-    default: return 0.0;
+    default:
+      if (n >= FIRST_PHASE_SECONDS && n < NUM_OUTPUTS) return phaseSeconds_[n - FIRST_PHASE_SECONDS];
+      return 0.0;
   }
 }
 
@@ -293,10 +300,29 @@ void FixCPM::writeCellFieldsIfDue()
   }
 }
 
+// Bytes this rank's fix holds: the stepper's per-particle buffers (32 per
+// particle) and per-cell fields (about 700 per cell, every rank holds the
+// whole grid), and in coupled mode F_nd (24 per particle). LIGGGHTS adds it
+// to the "Memory usage per processor" line; setup() prints the split.
 double FixCPM::memory_usage()
 {
-  return double(nonDragForce_.capacity()) * sizeof(double) +
-         (stepper_ ? double(stepper_->cellSumCount()) * sizeof(double) * 4 : 0.0);
+  double bytes = double(nonDragForce_.capacity()) * sizeof(double);
+  if (stepper_) bytes += double(stepper_->particleBufferBytes()) + double(stepper_->cellBufferBytes());
+  return bytes;
+}
+
+void FixCPM::printMemory()
+{
+  if (comm->me != 0 || !stepper_) return;
+  const double particles = double(std::max(atom->nlocal, 1));
+  const double perParticle = (double(stepper_->particleBufferBytes()) + double(nonDragForce_.capacity()) * sizeof(double)) / particles;
+  const double perCell = double(stepper_->cellBufferBytes()) / double(stepper_->grid().numCells());
+  char msg[256];
+  snprintf(msg, sizeof msg,
+           "fix cpm: memory %.1f MiB on rank 0 (%.0f bytes per local particle, %.0f per grid cell, %zu cells)\n",
+           memory_usage() / 1048576.0, perParticle, perCell, stepper_->grid().numCells());
+  if (screen) fputs(msg, screen);
+  if (logfile) fputs(msg, logfile);
 }
 
 // The grid is where the CPM walls are: a box reaching past it would let

@@ -88,6 +88,7 @@ class FixCPM : public Fix {
   void stopIfCellSumsNotFinite();
   void updateGlobalOutput(long limited, long walls);
   void writeCellFieldsIfDue();
+  void printMemory();
 };
 
 }

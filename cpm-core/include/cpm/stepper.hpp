@@ -86,6 +86,13 @@ class Stepper {
   const FaceVectorField& pressureGradient() const { return pressureGradient_; }
   const FaceVectorField& epsGradient() const { return epsGradient_; }
 
+  // Heap memory the stepper holds [bytes]: per-particle work buffers
+  // (capacity, home cell, order and v(t+dt/2): 32 bytes per particle) and
+  // per-cell fields (sums, statistics, stress, face gradients, packed
+  // collision fields), as reported by fix cpm's memory_usage().
+  std::size_t particleBufferBytes() const;
+  std::size_t cellBufferBytes() const;
+
  private:
   void ensureCapacity(std::size_t particles);
   void sortByHomeCell(std::size_t particles);
