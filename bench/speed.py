@@ -68,6 +68,60 @@ def cpm_split(log, t0, t1):
     return steps, b[1], rows
 
 
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms")
+PHASES = re.compile(r"^dry-bed phases: (.*)$")
+MEMORY = re.compile(r"fix cpm: memory [0-9.]+ MiB on rank 0 \(([0-9.]+) bytes per local particle, ([0-9.]+) per grid cell, "
+                    r"(\d+) cells\)")
+DRY_PHASES = ["kick drift walls", "cell sums", "cell fields", "kick collision walls"]
+
+
+def dry_bed(log):
+    """(particles, cells, ns per particle-step of the timed run, [ns of each fix cpm phase],
+    bytes per particle, bytes per cell) of a bench/speed/in.dry-bed log, or None."""
+    loops, phases, memory = [], [], None
+    with open(log, errors="replace") as f:
+        for line in f:
+            m = LOOP.search(line)
+            if m:
+                loops.append((float(m.group(1)), int(m.group(2)), int(m.group(3))))
+            p = PHASES.search(line)
+            if p:
+                phases.append([float(x) for x in p.group(1).split()])
+            q = MEMORY.search(line)
+            if q:
+                memory = (float(q.group(1)), float(q.group(2)), int(q.group(3)))
+    if len(loops) < 2 or len(phases) < 2 or memory is None:
+        return None
+    seconds, steps, particles = loops[-1]
+    scale = 1e9 / (steps * particles)
+    parts = [(b - a) * scale for a, b in zip(phases[-2], phases[-1])]
+    return particles, memory[2], seconds * scale, parts, memory[0], memory[1]
+
+
+def print_dry(out):
+    rows = []
+    for name in sorted(os.listdir(out)):
+        m = re.fullmatch(r"dry-(\d+)\.log", name)
+        if m:
+            r = dry_bed(os.path.join(out, name))
+            if r:
+                rows.append((r, rss(os.path.join(out, f"dry-{m.group(1)}.rss"))))
+    if not rows:
+        return
+    rows.sort(key=lambda x: x[0][0])
+    print("\ndry fix cpm bed (no gas, Table 3's cells and particles per cell), ns per particle-step over"
+          " 50 steps after 50:")
+    head = ["particles", "cells", "total"] + DRY_PHASES + ["rest", "B/particle", "B/cell", "RSS MiB"]
+    print(" ".join(f"{h:>{max(len(h), 9)}}" for h in head))
+    for (particles, cells, total, parts, per_particle, per_cell), mem in rows:
+        vals = [f"{particles:>9d}", f"{cells:>9d}", f"{total:>9.1f}"] + \
+               [f"{v:>{max(len(n), 9)}.1f}" for n, v in zip(DRY_PHASES, parts)] + \
+               [f"{total - sum(parts):>9.1f}", f"{per_particle:>10.0f}", f"{per_cell:>9.0f}", f"{mem:>9.0f}"]
+        print(" ".join(vals))
+    totals = [r[0][2] for r in rows]
+    print(f"largest / smallest ns per particle-step: {max(totals) / min(totals):.2f} (goal: at most 1.20)")
+
+
 def rss(path):
     try:
         with open(path) as f:
@@ -102,6 +156,7 @@ def main():
         print(f"\nratios (wall): MPPICFoam / CPM {rows['mppic'][0] / cw:.1f}x, DEM / CPM {rows['dem'][0] / cw:.1f}x;"
               f" (CPU): {rows['mppic'][1] / cc:.1f}x, {rows['dem'][1] / cc:.1f}x")
     if "cpm" not in rows:
+        print_dry(a.out)
         return
     s = cpm_split(logs["cpm"], *a.cpm)
     if s:
@@ -114,6 +169,7 @@ def main():
             print(f"{label:<48} {sec / total:>7.1%} {sec / (steps * particles) * 1e9:>21.1f} {sec / steps * 1e3:>18.3f}")
     else:
         print("\nCPM split: no progress lines at the window's ends in the log (logInterval?)")
+    print_dry(a.out)
 
 
 if __name__ == "__main__":

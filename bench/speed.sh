@@ -2,14 +2,18 @@
 # The speed bench of the speed issue: MPPICFoam's Goldschmidt tutorial, our
 # DEM and our CPM on the Table 3 bed, one after the other on one core, each
 # timed over a window after start-up; prints one table (bench/speed.py).
-#   bench/speed.sh [--mppic T0 T1] [--dem T0 T1] [--cpm T0 T1] [--core N] [--keep] [--runs "mppic dem cpm"]
+#   bench/speed.sh [--mppic T0 T1] [--dem T0 T1] [--cpm T0 T1] [--core N] [--keep]
+#                  [--runs "mppic dem cpm"] [--dry "15 150 600" | --no-dry]
 # Defaults: MPPICFoam 0.3-0.5 s, DEM 0.1-0.3 s, CPM 0.3-0.5 s (each run ends
-# at its window's end). --core N pins every run to core N (taskset; default 0).
+# at its window's end). Then the dry fix cpm bed (bench/speed/in.dry-bed, no
+# gas) with Table 3's cells and particles per cell, ny = 15, 150 and 600
+# cells wide: 24,795, 250,560 and 1,003,545 particles, 50 steps timed after
+# 50. --core N pins every run to core N (taskset; default 0).
 # Runs go to out/bench-speed/ (the previous one is removed unless --keep).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${CFDCPM_BUILD_DIR:-$root/build}
-mppic=(0.3 0.5); dem=(0.1 0.3); cpm=(0.3 0.5); core=0; keep=0; runs="mppic dem cpm"
+mppic=(0.3 0.5); dem=(0.1 0.3); cpm=(0.3 0.5); core=0; keep=0; runs="mppic dem cpm"; dry="15 150 600"
 while [ $# -gt 0 ]; do
   case "$1" in
     --mppic) mppic=("$2" "$3"); shift 3 ;;
@@ -18,7 +22,9 @@ while [ $# -gt 0 ]; do
     --core) core=$2; shift 2 ;;
     --keep) keep=1; shift ;;
     --runs) runs=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --dry) dry=$2; shift 2 ;;
+    --no-dry) dry=""; shift ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "speed.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -51,5 +57,12 @@ for r in $runs; do
     cpm) run cpm "$root/cases/goldschmidt" cpmfoam cpm --end "${cpm[1]}" ;;
     *) echo "speed.sh: --runs: unknown run '$r' (mppic, dem, cpm)" >&2; exit 2 ;;
   esac
+done
+for ny in $dry; do
+  [[ "$ny" =~ ^[1-9][0-9]*$ ]] || { echo "speed.sh: --dry: '$ny' is not a number of cells" >&2; exit 2; }
+  echo "speed.sh: dry fix cpm bed, 3 x $ny x 45 cells, on core $core"
+  (cd "$out" && "${pin[@]}" "${timer[@]}" "dry-$ny.rss" "$build/bin/liggghts" -in "$root/bench/speed/in.dry-bed" \
+      -var ny "$ny" -echo none -log "dry-$ny.log" -screen none) \
+    || { echo "speed.sh: the dry bed ny = $ny failed: $out/dry-$ny.log" >&2; tail -n 20 "$out/dry-$ny.log" >&2; exit 1; }
 done
 /usr/bin/python3 "$root/bench/speed.py" "$out" --mppic "${mppic[@]}" --dem "${dem[@]}" --cpm "${cpm[@]}"

@@ -217,7 +217,7 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
 
 CollisionCounts applyCollisionUpdates(const Grid& grid, const CollisionFields& fields, const ParticleArrays& p,
                                       const std::uint32_t* order, const double* vHalf, double dt,
-                                      const CollisionOptions& options, bool correctedPosition) {
+                                      const CollisionOptions& options, bool correctedPosition, const WallSet* walls) {
   CollisionCounts counts;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::size_t i = order ? order[k] : k;
@@ -230,6 +230,7 @@ CollisionCounts applyCollisionUpdates(const Grid& grid, const CollisionFields& f
     counts.wrongDirection += c.wrongDirection;
     if (correctedPosition)   // eq. 20 [choice]: r^{n+1} = r^n + dt u^{n+1} = r_drifted + dt (u^{n+1} - v(t+dt/2))
       for (int a = 0; a < 3; ++a) r[a] += dt * (u[a] - vHalf[3 * i + a]);
+    if (walls) counts.wallCollisions += applyWallsToParticle(grid, *walls, r, p.velocity.at(i), p.radius[i]);
   }
   return counts;
 }

@@ -65,8 +65,12 @@ void Stepper::sortByHomeCell(std::size_t n) {
 
 void Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing) {
   ensureCapacity(p.size());
-  halfKick(p, forcing, options_.dt);                          // Table 2, step 1
-  drift(p.position, asConst(p.velocity), options_.dt);        // Table 2, step 2
+  halfKickAndDrift(p, forcing, options_.dt);   // Table 2, steps 1 and 2
+}
+
+std::size_t Stepper::beginStepWithWalls(const ParticleArrays& p, const ParticleForcing& forcing) {
+  ensureCapacity(p.size());
+  return halfKickDriftAndWalls(p, forcing, options_.dt, grid_, options_.walls);   // Table 2 steps 1-2, section 9
 }
 
 void Stepper::accumulate(const ParticleArrays& p) {
@@ -92,28 +96,38 @@ void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forci
   // v(t+dt/2) is recorded here, not in beginStep: between the two a parallel
   // caller (LIGGGHTS' exchange and atom sorting) may renumber the particles.
   ensureCapacity(p.size());
-  std::copy(p.velocity.data, p.velocity.data + 3 * p.size(), halfStepVelocity_.begin());
-  halfKick(p, forcing, options_.dt);   // Table 2, step 5: u'
+  recordAndHalfKick(p, forcing, options_.dt, halfStepVelocity_.data());   // Table 2, step 5: u'
 }
 
-StepReport Stepper::applyCollisions(const ParticleArrays& p) {
-  // The positions are still those of accumulate(), hence the same stencils;
-  // v(t+dt/2) was recorded by finishVerlet().
-  const CollisionCounts counts =
-      applyCollisionUpdates(grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(), options_.dt,
-                            options_.collision, options_.positionUpdate == PositionUpdate::Corrected);
+namespace {
+StepReport reportOf(const CollisionCounts& counts) {
   StepReport report;
   report.limitedCorrections = counts.limited;
   report.wrongDirection = counts.wrongDirection;
+  report.wallCollisions = counts.wallCollisions;
   return report;
+}
+}  // namespace
+
+// The positions are still those of accumulate(), hence the same stencils;
+// v(t+dt/2) was recorded by finishVerlet().
+StepReport Stepper::applyCollisions(const ParticleArrays& p) {
+  return reportOf(applyCollisionUpdates(grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(),
+                                        options_.dt, options_.collision,
+                                        options_.positionUpdate == PositionUpdate::Corrected));
+}
+
+StepReport Stepper::applyCollisionsAndWalls(const ParticleArrays& p) {
+  return reportOf(applyCollisionUpdates(grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(),
+                                        options_.dt, options_.collision,
+                                        options_.positionUpdate == PositionUpdate::Corrected, &options_.walls));
 }
 
 std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, options_.walls, p); }
 
 StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forcing) {
   finishVerlet(p, forcing);
-  StepReport report = applyCollisions(p);
-  report.wallCollisions = applyWalls(p);
+  StepReport report = applyCollisionsAndWalls(p);
   report.viscousCappedCells = viscousCapped_;
   return report;
 }

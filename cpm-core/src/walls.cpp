@@ -22,29 +22,32 @@ Vec3 wallCollisionVelocity(const Vec3& v, const Vec3& n, const WallParameters& w
   return normalAfter + tangentialAfter;
 }
 
+int applyWallsToParticle(const Grid& grid, const WallSet& walls, double* r, double* velocity, double radius) {
+  int collisions = 0;
+  for (int face = 0; face < 6; ++face) {
+    const WallParameters& wall = walls[face];
+    if (!wall.enabled) continue;
+    const int axis = face / 2;
+    const double side = face % 2 == 0 ? 1.0 : -1.0;   // inward normal along the axis
+    const double plane = face % 2 == 0 ? grid.lo(axis) : grid.hi(axis);
+    const double gap = side * (r[axis] - plane) - radius;   // < 0: overlapping the wall
+    if (!(gap < 0.0)) continue;
+    Eigen::Map<Vec3> v(velocity);
+    if (side * v[axis] < 0.0) {
+      Vec3 n = Vec3::Zero();
+      n[axis] = side;
+      v = wallCollisionVelocity(v, n, wall);   // section 9
+      ++collisions;
+    }
+    r[axis] = plane + side * radius;   // back to contact [choice]
+  }
+  return collisions;
+}
+
 std::size_t applyWalls(const Grid& grid, const WallSet& walls, const ParticleArrays& p) {
   std::size_t collisions = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    double* r = p.position.at(i);
-    const double radius = p.radius[i];
-    for (int face = 0; face < 6; ++face) {
-      const WallParameters& wall = walls[face];
-      if (!wall.enabled) continue;
-      const int axis = face / 2;
-      const double side = face % 2 == 0 ? 1.0 : -1.0;   // inward normal along the axis
-      const double plane = face % 2 == 0 ? grid.lo(axis) : grid.hi(axis);
-      const double gap = side * (r[axis] - plane) - radius;   // < 0: overlapping the wall
-      if (!(gap < 0.0)) continue;
-      Eigen::Map<Vec3> v(p.velocity.at(i));
-      if (side * v[axis] < 0.0) {
-        Vec3 n = Vec3::Zero();
-        n[axis] = side;
-        v = wallCollisionVelocity(v, n, wall);   // section 9
-        ++collisions;
-      }
-      r[axis] = plane + side * radius;   // back to contact [choice]
-    }
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    collisions += applyWallsToParticle(grid, walls, p.position.at(i), p.velocity.at(i), p.radius[i]);
   return collisions;
 }
 

@@ -37,7 +37,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-// f_ID[1..4] the step's flow numbers, f_ID[5..9] the phases' wall seconds
+// f_ID[1..4] the step's flow numbers, f_ID[5..8] the phases' wall seconds
 enum OutputIndex { MAX_EPS_S = 0, MEAN_THETA, LIMITED_CORRECTIONS, WALL_COLLISIONS, FIRST_PHASE_SECONDS,
                    NUM_OUTPUTS = FIRST_PHASE_SECONDS + FixCPM::NUM_PHASES };
 }
@@ -186,7 +186,8 @@ cpm::ParticleForcing FixCPM::particleForcing()
 
 const char *FixCPM::phaseName(int phase)
 {
-  static const char *names[NUM_PHASES] = {"kick and drift", "walls", "cell sums", "cell fields", "collision update"};
+  static const char *names[NUM_PHASES] = {"kick drift and walls", "cell sums", "cell fields",
+                                          "kick collision update and walls"};
   return phase >= 0 && phase < NUM_PHASES ? names[phase] : "?";
 }
 
@@ -199,13 +200,11 @@ FixCPM::Clock::time_point FixCPM::lap(int phase, Clock::time_point since)
 
 void FixCPM::initial_integrate(int)
 {
-  auto t = Clock::now();
-  const cpm::ParticleArrays p = particleArrays();
-  stepper_->beginStep(p, particleForcing());   // Table 2 steps 1-2
-  t = lap(KICK_DRIFT, t);
-  // An atom drifted past a wall would be lost at the next exchange.
-  stepWallCollisions_ = stepper_->applyWalls(p);
-  lap(WALLS, t);
+  const auto t = Clock::now();
+  // Table 2 steps 1-2, then section 9 at once: an atom drifted past a wall
+  // would be lost at the next exchange.
+  stepWallCollisions_ = stepper_->beginStepWithWalls(particleArrays(), particleForcing());
+  lap(KICK_DRIFT_WALLS, t);
 }
 
 // Stepper::endStep's parts one by one, to time them.
@@ -219,12 +218,10 @@ void FixCPM::final_integrate()
   stepper_->finalise();             // sections 5 (b), 6, 7 cell fields
   stopIfCellSumsNotFinite();        // before any particle is updated from them
   t = lap(CELL_FIELDS, t);
-  stepper_->finishVerlet(p, particleForcing());             // Table 2 step 5
-  const cpm::StepReport report = stepper_->applyCollisions(p);   // section 7 and the position
-  t = lap(COLLISIONS, t);
-  const std::size_t walls = stepper_->applyWalls(p);        // section 9
-  lap(WALLS, t);
-  updateGlobalOutput(report.limitedCorrections, walls + stepWallCollisions_);
+  stepper_->finishVerlet(p, particleForcing());                       // Table 2 step 5
+  const cpm::StepReport report = stepper_->applyCollisionsAndWalls(p);   // sections 7 and 9
+  lap(COLLISIONS_WALLS, t);
+  updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
   writeCellFieldsIfDue();
 }
 
@@ -271,8 +268,9 @@ void FixCPM::updateGlobalOutput(long limited, long walls)
 
 // f_ID[1] max cell eps_s, [2] mass-weighted mean cell Theta [m^2/s^2],
 // [3] limited pressure corrections and [4] wall collisions in the last step;
-// [5..9] wall seconds on this rank since the fix was made in kick and drift,
-// walls, cell sums, cell fields and collision update (phaseSeconds()).
+// [5..8] wall seconds on this rank since the fix was made in the first half
+// kick, drift and walls; cell sums; cell fields; the second half kick,
+// collision update and walls (phaseSeconds()).
 double FixCPM::compute_vector(int n)
 {
   switch (n) {

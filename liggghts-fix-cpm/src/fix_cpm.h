@@ -50,7 +50,7 @@ class FixCPM : public Fix {
 
   // Wall seconds spent in each phase of the fix since it was created, for
   // the coupling's log and bench/speed.sh (docs/fix_cpm.md, "Timing").
-  enum Phase { KICK_DRIFT = 0, WALLS, CELL_SUMS, CELL_FIELDS, COLLISIONS, NUM_PHASES };
+  enum Phase { KICK_DRIFT_WALLS = 0, CELL_SUMS, CELL_FIELDS, COLLISIONS_WALLS, NUM_PHASES };
   static const char *phaseName(int phase);
   const std::array<double, NUM_PHASES> &phaseSeconds() const { return phaseSeconds_; }
 

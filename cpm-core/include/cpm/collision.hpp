@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cpm/cell_statistics.hpp"
+#include "cpm/walls.hpp"
 
 namespace cpm {
 
@@ -136,11 +137,14 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
 // correctedPosition, r^{n+1} = r + dt (u^{n+1} - v(t+dt/2)) (eq. 20), where
 // halfStepVelocity holds v(t+dt/2) (3 per particle). One loop in this file,
 // so that the per-particle functions inline into it.
+// With walls (not nullptr) each particle's wall collisions (section 9)
+// follow its update in the same pass.
 struct CollisionCounts {
-  std::size_t limited = 0, wrongDirection = 0;
+  std::size_t limited = 0, wrongDirection = 0, wallCollisions = 0;
 };
 CollisionCounts applyCollisionUpdates(const Grid& grid, const CollisionFields& fields, const ParticleArrays& particles,
                                       const std::uint32_t* order, const double* halfStepVelocity, double dt,
-                                      const CollisionOptions& options, bool correctedPosition);
+                                      const CollisionOptions& options, bool correctedPosition,
+                                      const WallSet* walls = nullptr);
 
 }  // namespace cpm

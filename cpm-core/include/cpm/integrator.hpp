@@ -9,6 +9,7 @@
 #pragma once
 
 #include "cpm/views.hpp"
+#include "cpm/walls.hpp"
 
 namespace cpm {
 
@@ -31,5 +32,17 @@ void halfKick(const ParticleArrays& particles, const ParticleForcing& forcing, d
 
 // Table 2 step 2: r += dt v.
 void drift(Vec3View position, ConstVec3View velocity, double dt);
+
+// The same steps fused into one pass over the particles (the same
+// arithmetic per particle as the separate calls):
+// halfKick then drift (Table 2 steps 1-2) ...
+void halfKickAndDrift(const ParticleArrays& particles, const ParticleForcing& forcing, double dt);
+// ... the same with each particle's wall collisions (section 9) right after
+// its drift, returning their number ...
+std::size_t halfKickDriftAndWalls(const ParticleArrays& particles, const ParticleForcing& forcing, double dt,
+                                  const Grid& grid, const WallSet& walls);
+// ... and step 5 after copying each v(t+dt/2) to velocityBefore (3 per particle).
+void recordAndHalfKick(const ParticleArrays& particles, const ParticleForcing& forcing, double dt,
+                       double* velocityBefore);
 
 }  // namespace cpm

@@ -70,6 +70,13 @@ class Stepper {
   // v(t+dt/2) is taken from their velocities at the start of endStep().
   StepReport endStep(const ParticleArrays& particles, const ParticleForcing& forcing);
 
+  // beginStep with each particle's wall collisions (section 9) right after
+  // its drift, in the same pass; returns their number (fix cpm: no atom may
+  // be past a wall at LIGGGHTS' exchange).
+  std::size_t beginStepWithWalls(const ParticleArrays& particles, const ParticleForcing& forcing);
+  // applyCollisions then applyWalls, fused into one pass (endStep's last two).
+  StepReport applyCollisionsAndWalls(const ParticleArrays& particles);
+
   // endStep's parts, for callers (and the benchmark) that time them.
   void finishVerlet(const ParticleArrays& particles, const ParticleForcing& forcing);   // Table 2 step 5
   StepReport applyCollisions(const ParticleArrays& particles);                         // section 7 + position

@@ -33,4 +33,8 @@ Vec3 wallCollisionVelocity(const Vec3& v, const Vec3& inwardNormal, const WallPa
 // [choice], so no particle leaves the box. Returns the number of collisions.
 std::size_t applyWalls(const Grid& grid, const WallSet& walls, const ParticleArrays& particles);
 
+// applyWalls for one particle (position r, velocity v, both changed in
+// place): the number of wall collisions, for the fused particle loops.
+int applyWallsToParticle(const Grid& grid, const WallSet& walls, double* r, double* v, double radius);
+
 }  // namespace cpm
