@@ -15,6 +15,20 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # cpm-core goes into shared libraries
 
+# Instruction set of our own code (cpm-core, fix cpm, the OpenFOAM side; not
+# the cached LIGGGHTS core). Empty (default): the compiler's baseline
+# (x86-64), which runs on every node of a cluster. "native" tunes for the
+# build machine only: on a cluster of mixed nodes use the oldest nodes'
+# level (e.g. x86-64-v3 for AVX2) or one build per node type.
+# -ffp-contract=off keeps the compiler from fusing multiply-adds, but Eigen's
+# wider vector paths sum some small products in another order, so such a
+# build agrees with the default one to round-off, not bit for bit (measured:
+# 5-8% faster particle step here; docs/cpm-core.md, "Performance").
+set(CFDCPM_ARCH "" CACHE STRING "-march= for CFD-CPM's own code (empty: compiler default; e.g. native, x86-64-v3)")
+if(CFDCPM_ARCH)
+  add_compile_options(-march=${CFDCPM_ARCH} -ffp-contract=off)
+endif()
+
 # Heavy artefacts (patched LIGGGHTS tree and objects, OpenFOAM headers) live
 # outside the clone, keyed by version and patch hash.
 if(DEFINED ENV{CFDCPM_CACHE})

@@ -13,6 +13,10 @@ python3-matplotlib, for /usr/bin/python3).
       (with the DONE provenance and a particle snapshot plot).
   validate.py metrics   --case C --part P --run DIR -o FILE.json [--window T0 T1]
       the metrics of one run folder.
+  validate.py equivalence NEW.json OLD.json [--sigmas 2]
+      two runs of the same model (a faster version against the slow one):
+      each flow metric's difference against the combined error bar; exit 3
+      when one differs by more than --sigmas of them.
 """
 import argparse
 import json
@@ -313,6 +317,30 @@ def write_reference_readme(case, dest):
         f.write("\n".join(lines) + "\n")
 
 
+def cmd_equivalence(args):
+    """NEW against OLD (two metrics files of the same model): the table of
+    compare.equivalence; exit 0 when every metric with error bars agrees within
+    --sigmas combined error bars, 3 when some do not."""
+    with open(args.new) as f:
+        new = json.load(f)
+    with open(args.old) as f:
+        old = json.load(f)
+    rows = compare.equivalence(new, old, args.sigmas)
+    print(f"| metric | new | old | new - old | combined error | ratio | within {args.sigmas:g} error bars |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        verdict = "-" if r["ok"] is None else ("yes" if r["ok"] else "**no**")
+        print(f"| {r['key']}{' [' + r['unit'] + ']' if r['unit'] and r['unit'] != '-' else ''} | {r['new']:.4g} | "
+              f"{r['old']:.4g} | {r['difference']:.3g} | {r['error']:.3g} | {r['ratio']:.2f} | {verdict} |")
+    checked = [r for r in rows if r["ok"] is not None]
+    within1 = sum(1 for r in checked if np.isfinite(r["ratio"]) and r["ratio"] <= 1.0)
+    held = sum(1 for r in checked if r["ok"])
+    print(f"\n{held} of {len(checked)} metrics within {args.sigmas:g} combined error bars "
+          f"({within1} within one); new: {new['provenance'].get('commit', '?')}, "
+          f"old: {old['provenance'].get('commit', '?')}")
+    return 0 if held == len(checked) else 3
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -337,9 +365,14 @@ def main(argv=None):
     m.add_argument("--run", required=True)
     m.add_argument("-o", "--output", required=True)
     m.add_argument("--window", type=float, nargs=2)
+    e = sub.add_parser("equivalence", help="two metrics files of the same model: agree within error bars?")
+    e.add_argument("new")
+    e.add_argument("old")
+    e.add_argument("--sigmas", type=float, default=2.0)
     args = p.parse_args(argv)
     try:
-        return {"report": cmd_report, "reference": cmd_reference, "metrics": cmd_metrics}[args.cmd](args)
+        return {"report": cmd_report, "reference": cmd_reference, "metrics": cmd_metrics,
+                "equivalence": cmd_equivalence}[args.cmd](args)
     except ValidationInputError as e:
         print(f"validate.py: {e}", file=sys.stderr)
         return 1

@@ -111,3 +111,36 @@ def reference_precision(reference):
             rms = max(float(np.sqrt(np.nanmean(e ** 2))) for e in errs) if errs else float("nan")
             out.append((what, rms, tol / 2, bool(np.isfinite(rms) and rms <= tol / 2)))
     return out
+
+
+# Metrics that say what a run cost or count events, not how the flow looks:
+# left out of the equivalence of two versions of the same model.
+NOT_FLOW = {"wall_per_simulated_s", "cpu_per_simulated_s", "particles_outside_box", "cells_above_eps_max",
+            "frames_above_eps_max_tol"}
+
+
+def equivalence(new, old, sigmas=2.0):
+    """Two runs of the same model (a faster version against the slow one):
+    every flow metric with error bars in both, the difference against the
+    combined error bar sqrt(e_new^2 + e_old^2). Rows: dict(key, new, old,
+    difference, error, ratio, ok) with ok = |difference| <= sigmas * error;
+    profiles give the RMS difference against the RMS combined error."""
+    rows = []
+    for key, a in new["scalars"].items():
+        b = old["scalars"].get(key)
+        if key in NOT_FLOW or b is None:
+            continue
+        diff = a["value"] - b["value"]
+        err = float(np.hypot(a["error"], b["error"]))
+        ratio = abs(diff) / err if np.isfinite(err) and err > 0 else float("nan")
+        rows.append({"key": key, "unit": a.get("unit", ""), "new": a["value"], "old": b["value"],
+                     "difference": diff, "error": err, "ratio": ratio,
+                     "ok": bool(np.isfinite(ratio) and ratio <= sigmas + SLACK) if np.isfinite(err) else None})
+    for key in ("eps_s_z", "vz_6cm", "vz_12cm"):
+        if key in new["profiles"] and key in old["profiles"]:
+            rms, err = _profile_rms(new["profiles"][key], old["profiles"][key])
+            ratio = rms / err if np.isfinite(err) and err > 0 else float("nan")
+            rows.append({"key": key + " (RMS)", "unit": "", "new": float("nan"), "old": float("nan"),
+                         "difference": rms, "error": err, "ratio": ratio,
+                         "ok": bool(np.isfinite(ratio) and ratio <= sigmas + SLACK)})
+    return rows
