@@ -248,7 +248,9 @@ if(TARGET cpmFoam)
   set(_bed_mass 0.0152681403)   # 11,664 x 2500 kg/m^3 x pi/6 (1 mm)^3
   set(_fluidized_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass ${_bed_mass} --area 4e-4 --from 0.3 --rtol 0.03 \
      && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat && ${CHECK_COUPLED} continuity log.cpmFoam")
-  coupled_test(coupled_fluidized_bed_cpm 1 fluidizedBed "mode=cpm" "${_fluidized_checks}" SETUP fluidized_np1)
+  # ... and LIGGGHTS' output on the script's schedule (thermo 500 over 3,000 steps)
+  coupled_test(coupled_fluidized_bed_cpm 1 fluidizedBed "mode=cpm" "${_fluidized_checks} \
+     && ${CHECK_COUPLED} thermo-steps log.liggghts --every 500 --last 3000" SETUP fluidized_np1)
   coupled_test(coupled_fluidized_bed_cpm_np2 2 fluidizedBed "mode=cpm" "${_fluidized_checks} \
      && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_fluidized_bed_cpm/CFD/postProcessing/pressureDrop.dat --from 0.3 --rtol 0.03"
     REQUIRES fluidized_np1)
@@ -257,7 +259,11 @@ if(TARGET cpmFoam)
   set(_coarse_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0169646 --area 4e-4 --from 0.3 --rtol 0.03 \
      && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat && ${CHECK_COUPLED} continuity log.cpmFoam")
   foreach(mode cpm dem)
-    coupled_test(coupled_fluidized_bed_coarse_${mode} 1 fluidizedBedCoarse "mode=${mode}" "${_coarse_checks}")
+    set(_extra "")
+    if(mode STREQUAL "dem")   # 20 DEM steps per coupling step, thermo 2000 over 60,000 steps
+      set(_extra " && ${CHECK_COUPLED} thermo-steps log.liggghts --every 2000 --last 60000 --first 20")
+    endif()
+    coupled_test(coupled_fluidized_bed_coarse_${mode} 1 fluidizedBedCoarse "mode=${mode}" "${_coarse_checks}${_extra}")
   endforeach()
 
   # Model B on the same bed

@@ -16,11 +16,15 @@
       (Wen-Yu, eps_f -> 1) drag law: m g = K(u) u.
   check_coupled.py continuity LOG [--below 1e-6]
       the time-step continuity errors (sum local) stay below the bound.
+  check_coupled.py thermo-steps LIGGGHTS_LOG --every N --last S [--first F]
+      the coupled run's LIGGGHTS thermo rows: step 0, the first coupling
+      step F, then every multiple of N up to S, each once (the open-ended
+      run of liggghtsInProcess keeps the script's output schedule).
 """
 import argparse
 import sys
 
-from cpm_logs import thermo_column
+from cpm_logs import thermo_column, thermo_rows
 
 G = 9.81
 
@@ -127,6 +131,16 @@ def continuity(args):
     print("check_coupled.py: OK")
 
 
+def thermo_steps(args):
+    steps = [int(r["Step"]) for r in thermo_rows(args.log)]
+    expected = [0, args.first] + [s for s in range(args.every, args.last + 1, args.every) if s != args.first]
+    print(f"thermo rows at steps {steps[:6]}{' ...' if len(steps) > 6 else ''} ({len(steps)} rows); "
+          f"expected {expected[:6]}{' ...' if len(expected) > 6 else ''} ({len(expected)} rows)")
+    if steps != expected:
+        fail("the thermo rows are not at the script's steps")
+    print("check_coupled.py: OK")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="mode", required=True)
@@ -161,9 +175,14 @@ def main():
     q = sub.add_parser("continuity")
     q.add_argument("log")
     q.add_argument("--below", type=float, default=1e-6)
+    s = sub.add_parser("thermo-steps")
+    s.add_argument("log")
+    s.add_argument("--every", type=int, required=True)
+    s.add_argument("--last", type=int, required=True)
+    s.add_argument("--first", type=int, default=1)
     args = p.parse_args()
     {"ergun": ergun, "weight": weight, "compare": compare, "count": count, "terminal": terminal,
-     "continuity": continuity}[args.mode](args)
+     "continuity": continuity, "thermo-steps": thermo_steps}[args.mode](args)
 
 
 if __name__ == "__main__":

@@ -99,8 +99,16 @@ public:
             lmp_->input->one(("run " + std::to_string(nSteps)).c_str());
             // From here on one open-ended run: the output schedule (dumps,
             // thermo) is set once for steps far beyond any coupled run.
+            // Output::setup prints a thermo row, the one the run just
+            // printed for this step: screen and log are muted for it.
             update->laststep = update->endstep = update->ntimestep + openEndedSteps;
+            FILE* const screen = lmp_->screen;
+            FILE* const logfile = lmp_->logfile;
+            lmp_->screen = nullptr;
+            lmp_->logfile = nullptr;
             lmp_->output->setup(0);
+            lmp_->screen = screen;
+            lmp_->logfile = logfile;
             return;
         }
         // What "run N pre no post no" does, without the output set-up and
