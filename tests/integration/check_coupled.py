@@ -18,8 +18,8 @@
       the time-step continuity errors (sum local) stay below the bound.
   check_coupled.py thermo-steps LIGGGHTS_LOG --every N --last S [--first F]
       the coupled run's LIGGGHTS thermo rows: step 0, the first coupling
-      step F, then every multiple of N up to S, each once (the open-ended
-      run of liggghtsInProcess keeps the script's output schedule).
+      step F, then every multiple of N up to S and S itself, each once (the
+      open-ended run of liggghtsInProcess keeps the script's output schedule).
 """
 import argparse
 import sys
@@ -134,6 +134,8 @@ def continuity(args):
 def thermo_steps(args):
     steps = [int(r["Step"]) for r in thermo_rows(args.log)]
     expected = [0, args.first] + [s for s in range(args.every, args.last + 1, args.every) if s != args.first]
+    if args.last % args.every:
+        expected.append(args.last)   # the last step's row, as at the end of any LIGGGHTS run
     print(f"thermo rows at steps {steps[:6]}{' ...' if len(steps) > 6 else ''} ({len(steps)} rows); "
           f"expected {expected[:6]}{' ...' if len(expected) > 6 else ''} ({len(expected)} rows)")
     if steps != expected:

@@ -116,6 +116,7 @@ int main(int argc, char *argv[])
             runTime.printExecutionTime(Info);
         }
         cloud.log(runTime, true);   // the final numbers, whatever the interval
+        cloud.finish();             // LIGGGHTS' last thermo row
     }
 
     Info<< "End\n" << endl;

@@ -64,6 +64,9 @@ public:
     //- Advances the particles by nSteps of their time step
     virtual void run(label nSteps) = 0;
 
+    //- At the end of the coupled run (the particle code's final output)
+    virtual void finish() {}
+
     //- The local atoms and the coupling arrays (re-read after each run:
     //  atoms migrate between ranks)
     virtual localParticles particles() = 0;

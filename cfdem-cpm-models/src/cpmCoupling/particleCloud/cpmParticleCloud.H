@@ -104,6 +104,9 @@ public:
         pressureSeconds_ += std::chrono::duration<double>(end - pressureStart).count();
     }
 
+    //- At the end of the run: the particle code's final output
+    void finish() { exchange_->finish(); }
+
     //- Every logInterval coupling steps, at write times and when forced:
     //  time, speed, ETA, particle counts, wall-time split
     void log(const Time& runTime, bool force = false);

@@ -25,6 +25,7 @@
 #include "integrate.h"
 #include "modify.h"
 #include "output.h"
+#include "thermo.h"
 #include "update.h"
 #include "fix.h"
 #include "fix_cpm.h"
@@ -90,6 +91,14 @@ public:
 
     double particleTimeStep() const override { return lmp_->update->dt; }
 
+    //- The last step's thermo row (and its dumps), as at the end of any
+    //  LIGGGHTS run, unless the script's schedule has just written it
+    void finish() override
+    {
+        if (firstRun_ || lmp_->output->last_thermo == lmp_->update->ntimestep) return;
+        lmp_->input->one("run 0 pre no post no");
+    }
+
     void run(label nSteps) override
     {
         LAMMPS_NS::Update* update = lmp_->update;
@@ -100,7 +109,8 @@ public:
             // From here on one open-ended run: the output schedule (dumps,
             // thermo) is set once for steps far beyond any coupled run.
             // Output::setup prints a thermo row, the one the run just
-            // printed for this step: screen and log are muted for it.
+            // printed for this step: screen and log are muted for it, and
+            // only the header is printed, for the rows to come.
             update->laststep = update->endstep = update->ntimestep + openEndedSteps;
             FILE* const screen = lmp_->screen;
             FILE* const logfile = lmp_->logfile;
@@ -109,6 +119,7 @@ public:
             lmp_->output->setup(0);
             lmp_->screen = screen;
             lmp_->logfile = logfile;
+            lmp_->output->thermo->header();
             return;
         }
         // What "run N pre no post no" does, without the output set-up and
