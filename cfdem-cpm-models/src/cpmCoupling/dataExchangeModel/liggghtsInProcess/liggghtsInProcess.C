@@ -9,7 +9,7 @@
     "Loop time" summary and reduces the timers over the ranks at every
     coupling step, which for CPM's single particle step per fluid step cost
     about as much as the step's walls, kicks and cell fields together
-    (docs/cpmFoam.md, "Speed"). Dumps and thermo output come at the steps the
+    (docs/cpmFoam.md, "One coupling step"). Dumps and thermo output come at the steps the
     script asks for.
 \*---------------------------------------------------------------------------*/
 #include "dataExchangeModel.H"
