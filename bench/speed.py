@@ -64,11 +64,12 @@ def cpm_split(log, t0, t1):
         return None
     steps = b[0] - a[0]
     before = {name: sec for name, sec, _ in a[2]}
-    rows = [(name, sec - before.get(name, 0.0), depth) for name, sec, depth in b[2]]
+    # a part logged only at the window's end (older log lines at its start) has no window value
+    rows = [(name, sec - before[name], depth) for name, sec, depth in b[2] if name in before]
     return steps, b[1], rows
 
 
-LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms")
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on \d+ procs(?: \([^)]*\))? for (\d+) steps with (\d+) atoms")
 PHASES = re.compile(r"^dry-bed phases: (.*)$")
 MEMORY = re.compile(r"fix cpm: memory [0-9.]+ MiB on rank 0 \(([0-9.]+) bytes per local particle, ([0-9.]+) per grid cell, "
                     r"(\d+) cells\)")

@@ -124,7 +124,9 @@ bool clearlyFullRank(const Mat3& g, double bound) {
 Mat3 regularisedInverse(const Mat3& g, double eigenvalueFloor, double maxCondition, int* rank) {
   // The common case (a cell with particles spread in 3D) without the
   // eigen-decomposition: the same exact inverse it would return.
-  if (clearlyFullRank(g, std::max(eigenvalueFloor, g.trace() / maxCondition))) {
+  // (1e-8 trace: a margin above the eigen-solver's round-off even for a
+  // zero floor and an unbounded condition number)
+  if (clearlyFullRank(g, std::max({eigenvalueFloor, g.trace() / maxCondition, 1e-8 * g.trace()}))) {
     if (rank) *rank = 3;
     return g.inverse();
   }

@@ -1,6 +1,8 @@
 // Part 2: per-cell statistics (docs/model.md section 5): M, R_cm, V_cm, G, C, grad u_s = G^-1 C, Theta.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "test_helpers.hpp"
@@ -317,6 +319,34 @@ TEST(CellSums, OrderOnlyChangesTheSummationOrder) {
   accumulateCellSums(g, st.data(), p.view(), {volume.data(), volume.size()}, plain.data());
   accumulateCellSums(g, st.data(), p.view(), {volume.data(), volume.size()}, permuted.data(), order.data());
   for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_NEAR(permuted[k], plain[k], 1e-12 * (1.0 + std::abs(plain[k])));
+}
+
+TEST(CellSums, OnTheFlyStencilsEqualStoredOnesBitForBitInHomeCellOrder) {
+  // The stepper's overload (stencils and volumes computed in the loop, a
+  // cell's statistics kept in locals while its particles come in a row)
+  // against accumulateParticle with stored stencils: identical in
+  // home-cell order, the same sums to round-off in any other order.
+  const Grid g = test::table3Grid();
+  std::mt19937_64 rng(12);
+  Particles p;
+  for (int i = 0; i < 2000; ++i)
+    p.add(test::uniformPoint(rng, test::gridLo(g), Vec3(g.hi(0), g.hi(1), 0.1)), Vec3(0.01 * (i % 7), -0.2, 0.003 * i));
+  std::vector<ParticleStencil> st(p.size());
+  computeStencils(g, asConst(p.view().position), st.data());
+  std::vector<double> volume(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) volume[i] = sphereVolume(p.radius[i]);
+  std::vector<std::uint32_t> byCell(p.size()), reversed(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) byCell[i] = reversed[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(byCell.begin(), byCell.end(), [&](std::uint32_t a, std::uint32_t b) { return st[a].homeCell < st[b].homeCell; });
+  std::reverse(reversed.begin(), reversed.end());
+  std::vector<double> stored(kCellSumStride * g.numCells()), onTheFly(stored.size(), 7.0);
+  accumulateCellSums(g, st.data(), p.view(), {volume.data(), volume.size()}, stored.data(), byCell.data());
+  accumulateCellSums(g, p.view(), onTheFly.data(), byCell.data());
+  for (std::size_t k = 0; k < stored.size(); ++k) ASSERT_EQ(onTheFly[k], stored[k]) << k;
+  accumulateCellSums(g, p.view(), onTheFly.data(), reversed.data());   // cells revisited: runs flushed many times
+  for (std::size_t k = 0; k < stored.size(); ++k) EXPECT_NEAR(onTheFly[k], stored[k], 1e-12 * (1.0 + std::abs(stored[k])));
+  accumulateCellSums(g, p.view(), onTheFly.data(), nullptr);
+  for (std::size_t k = 0; k < stored.size(); ++k) EXPECT_NEAR(onTheFly[k], stored[k], 1e-12 * (1.0 + std::abs(stored[k])));
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "fix cpm: must act on group 'all' (the CPM grid statistics take every particle)");
 
   time_integrate = 1;   // the fix is the integrator; see checkNoOtherIntegrator()
-  vector_flag = 1;      // thermo output: f_ID[1..4], see compute_vector()
+  vector_flag = 1;      // thermo output: f_ID[1..8], see compute_vector()
   size_vector = NUM_OUTPUTS;
   global_freq = 1;
   extvector = 0;

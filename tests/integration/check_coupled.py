@@ -133,9 +133,9 @@ def continuity(args):
 
 def thermo_steps(args):
     steps = [int(r["Step"]) for r in thermo_rows(args.log)]
-    expected = [0, args.first] + [s for s in range(args.every, args.last + 1, args.every) if s != args.first]
-    if args.last % args.every:
-        expected.append(args.last)   # the last step's row, as at the end of any LIGGGHTS run
+    # step 0, the first coupling step, the script's multiples of N, and the
+    # last step's row, as at the end of any LIGGGHTS run
+    expected = sorted({0, args.first, args.last} | set(range(args.every, args.last + 1, args.every)))
     print(f"thermo rows at steps {steps[:6]}{' ...' if len(steps) > 6 else ''} ({len(steps)} rows); "
           f"expected {expected[:6]}{' ...' if len(expected) > 6 else ''} ({len(expected)} rows)")
     if steps != expected:

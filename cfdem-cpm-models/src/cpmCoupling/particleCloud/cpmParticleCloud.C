@@ -239,6 +239,7 @@ void Foam::cpmParticleCloud::initialise
     mapToGrid(voidfraction, Us, Ksl, KslUs);
     Ksl = dimensionedScalar(Ksl.dimensions(), Zero);   // no drag known before the first exchange
     KslUs = dimensionedVector(KslUs.dimensions(), Zero);
+    partsAtStart_ = exchange_->particleStepParts();
     wallStart_ = std::chrono::steady_clock::now();
 }
 
@@ -303,10 +304,11 @@ void Foam::cpmParticleCloud::log(const Time& runTime, bool force)
     {
         double inFix = 0;
         Info<< "cpmFoam: particle step split (fix cpm on rank 0):";
-        for (const auto& part : parts)
+        for (std::size_t k = 0; k < parts.size(); ++k)
         {
-            Info<< " " << part.first.c_str() << " " << share*part.second << "%,";
-            inFix += part.second;
+            const double before = k < partsAtStart_.size() ? partsAtStart_[k].second : 0.0;
+            Info<< " " << parts[k].first.c_str() << " " << share*(parts[k].second - before) << "%,";
+            inFix += parts[k].second - before;
         }
         Info<< " rest of LIGGGHTS (run set-up; comm; output) " << share*(particleSeconds_ - inFix) << "%" << endl;
     }

@@ -62,6 +62,9 @@ private:
     std::chrono::steady_clock::time_point wallStart_;
     double pushSeconds_, particleSeconds_, mapSeconds_;   // where the coupling step's time goes
     double momentumSeconds_, pressureSeconds_;            // the gas solver's parts (addGasSolverTime)
+    // the particle code's own timers when coupling began (a script may run
+    // steps of its own before; those are not the coupled run's)
+    std::vector<std::pair<std::string, double>> partsAtStart_;
     scalar simStart_;
 
     void checkCpmGridIsMesh() const;

@@ -26,6 +26,7 @@
 #include "modify.h"
 #include "output.h"
 #include "thermo.h"
+#include "timer.h"
 #include "update.h"
 #include "fix.h"
 #include "fix_cpm.h"
@@ -92,10 +93,17 @@ public:
     double particleTimeStep() const override { return lmp_->update->dt; }
 
     //- The last step's thermo row (and its dumps), as at the end of any
-    //  LIGGGHTS run, unless the script's schedule has just written it
+    //  LIGGGHTS run, unless the script's schedule has just written it; the
+    //  open-ended run ends here (whichflag back to 0, as after any run)
     void finish() override
     {
-        if (firstRun_ || lmp_->output->last_thermo == lmp_->update->ntimestep) return;
+        if (firstRun_) return;
+        lmp_->timer->barrier_stop(TIME_LOOP);
+        if (lmp_->output->last_thermo == lmp_->update->ntimestep)
+        {
+            lmp_->update->whichflag = 0;
+            return;
+        }
         lmp_->input->one("run 0 pre no post no");
     }
 
@@ -108,10 +116,15 @@ public:
             lmp_->input->one(("run " + std::to_string(nSteps)).c_str());
             // From here on one open-ended run: the output schedule (dumps,
             // thermo) is set once for steps far beyond any coupled run.
+            // A run is in progress from here on, as Run::command would say
+            // during one (variables with computes, ramp(), the thermo cpu
+            // keywords and occasional neighbour lists check whichflag).
+            update->whichflag = 1;
+            update->firststep = update->beginstep = update->ntimestep;
+            update->laststep = update->endstep = update->ntimestep + openEndedSteps;
             // Output::setup prints a thermo row, the one the run just
             // printed for this step: screen and log are muted for it, and
             // only the header is printed, for the rows to come.
-            update->laststep = update->endstep = update->ntimestep + openEndedSteps;
             FILE* const screen = lmp_->screen;
             FILE* const logfile = lmp_->logfile;
             lmp_->screen = nullptr;
@@ -120,12 +133,15 @@ public:
             lmp_->screen = screen;
             lmp_->logfile = logfile;
             lmp_->output->thermo->header();
+            // thermo's cpu keyword: the loop time of the open-ended run
+            lmp_->timer->init();
+            lmp_->timer->barrier_start(TIME_LOOP);
             return;
         }
         // What "run N pre no post no" does, without the output set-up and
         // the Finish summary of every call (see the header comment).
         update->nsteps = int(nSteps);
-        update->firststep = update->beginstep = update->ntimestep;
+        update->firststep = update->ntimestep;   // beginstep stays the open-ended run's
         if (update->ntimestep + nSteps > update->laststep)
         {
             FatalErrorInFunction
