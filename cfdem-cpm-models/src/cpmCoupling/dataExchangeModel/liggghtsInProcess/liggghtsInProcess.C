@@ -92,19 +92,22 @@ public:
 
     double particleTimeStep() const override { return lmp_->update->dt; }
 
-    //- The last step's thermo row (and its dumps), as at the end of any
-    //  LIGGGHTS run, unless the script's schedule has just written it; the
-    //  open-ended run ends here (whichflag back to 0, as after any run)
+    //- The last step's thermo row, as at the end of any LIGGGHTS run,
+    //  unless the script's schedule has just written it; the open-ended run
+    //  ends here (whichflag back to 0, as after any run)
     void finish() override
     {
         if (firstRun_) return;
-        lmp_->timer->barrier_stop(TIME_LOOP);
-        if (lmp_->output->last_thermo == lmp_->update->ntimestep)
+        LAMMPS_NS::Output* output = lmp_->output;
+        const LAMMPS_NS::bigint step = lmp_->update->ntimestep;
+        if (output->last_thermo != step)
         {
-            lmp_->update->whichflag = 0;
-            return;
+            lmp_->modify->clearstep_compute();   // as Output::write around thermo
+            output->thermo->compute(1);
+            output->last_thermo = step;
         }
-        lmp_->input->one("run 0 pre no post no");
+        lmp_->timer->barrier_stop(TIME_LOOP);
+        lmp_->update->whichflag = 0;
     }
 
     void run(label nSteps) override
