@@ -70,9 +70,36 @@ int main(int argc, char *argv[])
                      << " patch values that grad p sees [Pa]; particles" << nl;
         }
 
+        // Patches whose cells' grad p takes the extrapolated face value of p
+        // (docs/cpmFoam.md, "Choices"): none by default
+        const wordList extrapolatedPatches
+        (
+            couplingProperties.lookupOrDefault<wordList>("extrapolatedPressurePatches", wordList())
+        );
+        PtrList<patchPressureProbe> gradientCorrections(extrapolatedPatches.size());
+        forAll(extrapolatedPatches, k)
+        {
+            const label patchi = mesh.boundaryMesh().findPatchID(extrapolatedPatches[k]);
+            if (patchi < 0)
+            {
+                FatalIOErrorInFunction(couplingProperties)
+                    << "extrapolatedPressurePatches: no patch " << extrapolatedPatches[k] << " in the mesh; patches: "
+                    << mesh.boundaryMesh().names() << exit(FatalIOError);
+            }
+            gradientCorrections.set(k, new patchPressureProbe(mesh, patchi));
+            Info<< "cpmFoam: grad p of the cells on patch " << extrapolatedPatches[k]
+                << " from the extrapolated face pressure 1.5 p_P - 0.5 p_Q" << endl;
+        }
+        const auto pressureGradient = [&](volVectorField& g)
+        {
+            g = fvc::grad(p);
+            forAll(gradientCorrections, k) gradientCorrections[k].correctGradient(p, g);
+        };
+
         // grad p (kinematic) of the latest p: set by each pressure corrector and
         // used by the next step's push to the particles and momentum predictor
         volVectorField gradp("gradp", fvc::grad(p));
+        pressureGradient(gradp);
 
         Info<< "\nStarting time loop\n" << endl;
         while (runTime.loop())

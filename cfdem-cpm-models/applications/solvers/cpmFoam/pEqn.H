@@ -24,7 +24,7 @@
         }
     }
 
-    gradp = fvc::grad(p);
+    pressureGradient(gradp);
     U = HbyA - rAU*pressureWeight*gradp;
     U.correctBoundaryConditions();
 }

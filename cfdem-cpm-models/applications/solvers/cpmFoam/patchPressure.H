@@ -15,6 +15,8 @@ class patchPressureProbe
 {
     labelList inner_, next_;   // P and Q of each face (Q = -1: none, use p_P)
     scalarField magSf_;
+    vectorField Sf_;           // outward face area vectors
+    scalarField invV_;         // 1 / V_P
     scalar area_ = 0;          // patch area over all ranks, found once
     label patchi_ = -1;
 
@@ -27,6 +29,9 @@ public:
         inner_ = patch.faceCells();
         next_.setSize(inner_.size(), -1);
         magSf_ = patch.magSf();
+        Sf_ = patch.Sf();
+        invV_.setSize(inner_.size());
+        forAll(inner_, i) invV_[i] = 1.0/mesh.V()[inner_[i]];
         area_ = gSum(magSf_);
         const vectorField nf(patch.nf());
         const surfaceVectorField& Sf = mesh.Sf();
@@ -59,6 +64,20 @@ public:
             total += magSf_[i]*(Q >= 0 ? 1.5*p[P] - 0.5*p[Q] : p[P]);
         }
         return area_ > 0 ? returnReduce(total, sumOp<scalar>())/area_ : 0;
+    }
+
+    //- Gauss grad p of the cells on the patch with the extrapolated face
+    //  value 1.5 p_P - 0.5 p_Q in place of the patch value p_P: adds
+    //  (0.5 p_P - 0.5 p_Q) S_f / V_P, so the bottom cell's gradient is the
+    //  one-sided (p_Q - p_P)/dz instead of half of it (docs/cpmFoam.md,
+    //  "Choices", extrapolatedPressurePatches)
+    void correctGradient(const volScalarField& p, volVectorField& gradp) const
+    {
+        forAll(inner_, i)
+        {
+            const label P = inner_[i], Q = next_[i];
+            if (Q >= 0) gradp[P] += 0.5*(p[P] - p[Q])*invV_[i]*Sf_[i];
+        }
     }
 
     //- Area average of the patch values of p (all ranks)
