@@ -171,6 +171,14 @@ if(TARGET cpmCouplingCheck)
               --expect " 0 differ" --expect "End"
               -- $<TARGET_FILE:cpmCouplingCheck> -checkLocate 5000 ${_par})
     set_tests_properties(openfoam_locate_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
+    # cpmFoam's extrapolatedPressurePatches: exact grad p of a linear p next to
+    # a zero-gradient inlet (Gauss linear alone gives half its normal part: 3.5 of 7)
+    add_test(NAME openfoam_inlet_gradient_check_np${np}
+      COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/openfoam_inlet_gradient_check_np${np}
+              --copy ${SMOKE_CASE}/CFD --cwd CFD ${_pre}
+              --expect "Gauss linear off by up to 3.5," --expect "End"
+              -- $<TARGET_FILE:cpmCouplingCheck> -checkGradient inlet ${_par})
+    set_tests_properties(openfoam_inlet_gradient_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
   endforeach()
 endif()
 

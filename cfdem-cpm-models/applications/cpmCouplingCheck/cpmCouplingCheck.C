@@ -11,11 +11,13 @@
 
 #include "fvCFD.H"
 #include "Random.H"
+#include "zeroGradientFvPatchFields.H"
 
 #include "cpmMeshGrid.H"
 #include "cpmMpiSession.H"
 #include "dataExchangeModel.H"
 #include "locateModel.H"
+#include "../solvers/cpmFoam/patchPressure.H"
 
 int main(int argc, char *argv[])
 {
@@ -33,6 +35,13 @@ int main(int argc, char *argv[])
     );
     argList::addOption
     (
+        "checkGradient",
+        "patch",
+        "Gauss grad p of a linear p with a zero-gradient patch, plain and with"
+        " cpmFoam's extrapolatedPressurePatches correction on that patch, then stop"
+    );
+    argList::addOption
+    (
         "liggghts",
         "file",
         "LIGGGHTS input script, relative to the case (default: ../DEM/in.liggghts)"
@@ -44,6 +53,53 @@ int main(int argc, char *argv[])
 
     #include "createTime.H"
     #include "createMesh.H"
+
+    if (args.found("checkGradient"))
+    {
+        // p = 3 + 2 x - 5 y + 7 z with zero-gradient patches: the cells on the
+        // patch get half the normal component from Gauss linear, the
+        // correction must give the exact gradient (a linear p is extrapolated
+        // exactly on a uniform mesh)
+        const word patchName(args.get<word>("checkGradient"));
+        const label patchi = mesh.boundaryMesh().findPatchID(patchName);
+        if (patchi < 0)
+        {
+            FatalErrorInFunction << "no patch " << patchName << exit(FatalError);
+        }
+        volScalarField p
+        (
+            IOobject("pCheck", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+            mesh, dimensionedScalar(dimless, Zero), zeroGradientFvPatchScalarField::typeName
+        );
+        const vector exact(2, -5, 7);
+        p.primitiveFieldRef() = 3 + (mesh.C().primitiveField() & exact);
+        p.correctBoundaryConditions();
+        volVectorField g("gCheck", fvc::grad(p));
+        const patchPressureProbe probe(mesh, patchi);
+        // the component normal to the patch (the tangential ones of cells
+        // that also touch a wall stay halved: the correction is for the patch)
+        const vectorField nf(mesh.boundary()[patchi].nf());   // empty on a rank without patch faces
+        scalar plainWorst = 0, corrected = 0, normal = 0;
+        const labelList& cells = mesh.boundary()[patchi].faceCells();
+        forAll(cells, i) plainWorst = max(plainWorst, mag((g[cells[i]] - exact) & nf[i]));
+        probe.correctGradient(p, g);
+        forAll(cells, i)
+        {
+            corrected = max(corrected, mag((g[cells[i]] - exact) & nf[i]));
+            normal = max(normal, mag(exact & nf[i]));
+        }
+        reduce(plainWorst, maxOp<scalar>());
+        reduce(corrected, maxOp<scalar>());
+        reduce(normal, maxOp<scalar>());
+        Info<< "cpmCouplingCheck: grad p on patch " << patchName << ": exact normal component " << normal
+            << ", Gauss linear off by up to " << plainWorst << ", corrected off by up to " << corrected << endl;
+        if (corrected > 1e-8*mag(exact))
+        {
+            FatalErrorInFunction << "the corrected gradient is not exact for a linear p" << exit(FatalError);
+        }
+        Info<< "End" << endl;
+        return 0;
+    }
 
     if (args.found("checkLocate"))
     {
