@@ -28,33 +28,27 @@ GAS_PARTS = ["momentum predictor", "pressure correctors"]
 def split_at(log):
     """{t: (steps, particles, [(name, seconds since the start, depth)])} from the progress lines:
     depth 0 the four parts of a coupling step, depth 1 the parts of the particle step
-    (fix cpm's phases) and of the gas solver."""
-    out, last, pending = {}, None, None
+    (fix cpm's phases, listed under it) and of the gas solver (listed last)."""
+    out, last = {}, None
     with open(log, errors="replace") as f:
         for line in f:
             m = PROGRESS.search(line)
             if m:
                 last = (float(m.group(1)), int(m.group(2)), float(m.group(3)), int(m.group(4)))
                 continue
-            s = SPLIT.search(line)
+            s, ps = SPLIT.search(line), PARTICLE_SPLIT.search(line)
             if s and last:
                 t, steps, per_s, particles = last
                 wall = per_s * t
-                g = [float(x) if x is not None else None for x in s.groups()]
-                rows = [(PARTS[0], g[0] / 100 * wall, 0)]
-                pending = (round(t, 6), steps, particles, wall, rows, g)
-                out[round(t, 6)] = (steps, particles, rows + [(n, v / 100 * wall, 0) for n, v in zip(PARTS[1:], g[1:4])]
-                                    + ([(n, v / 100 * wall, 1) for n, v in zip(GAS_PARTS, g[4:6])] if g[4] is not None else []))
-                continue
-            ps = PARTICLE_SPLIT.search(line)
-            if ps and pending:
-                key, steps, particles, wall, rows, g = pending
+                g = [float(x) / 100 * wall if x is not None else None for x in s.groups()]
+                rows = [(n, v, 0) for n, v in zip(PARTS, g[:4])]
+                rows += [(n, v, 1) for n, v in zip(GAS_PARTS, g[4:6]) if v is not None]
+                out[round(t, 6)] = (steps, particles, rows, wall)
+            elif ps and last and round(last[0], 6) in out:
+                steps, particles, rows, wall = out[round(last[0], 6)]
                 inner = [(n.strip(), float(v) / 100 * wall, 1) for n, v in PART.findall(ps.group(1))]
-                gas = [(n, v / 100 * wall, 1) for n, v in zip(GAS_PARTS, g[4:6])] if g[4] is not None else []
-                out[key] = (steps, particles, rows + inner + [(n, v / 100 * wall, 0) for n, v in zip(PARTS[1:], g[1:4])]
-                            + gas)
-                pending = None
-    return out
+                out[round(last[0], 6)] = (steps, particles, rows[:1] + inner + rows[1:], wall)
+    return {t: v[:3] for t, v in out.items()}
 
 
 def cpm_split(log, t0, t1):

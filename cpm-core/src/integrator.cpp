@@ -16,12 +16,15 @@ struct HalfKick {
   const ParticleArrays& p;
   const ParticleForcing& f;
   double dt;
-  bool haveForce = !f.nonDragForce.empty(), haveDrag = !f.dragCoefficient.empty(),
-       haveFluid = !f.fluidVelocity.empty();
+  bool haveForce = !f.nonDragForce.empty(), haveExplicit = !f.explicitForce.empty(),
+       haveDrag = !f.dragCoefficient.empty(), haveFluid = !f.fluidVelocity.empty();
   void operator()(std::size_t i) const {
     const double m = p.mass[i];
     Vec3 force = m * f.gravity;   // F_nd = m g + explicit non-drag force
-    if (haveForce) force += f.nonDragForce.get(i);
+    if (haveForce && haveExplicit)   // the same sum as a caller's f + f_explicit array
+      force += Vec3(f.nonDragForce.get(i) + f.explicitForce.get(i));
+    else if (haveForce)
+      force += f.nonDragForce.get(i);
     const double k = haveDrag ? f.dragCoefficient[i] : 0.0;
     const Vec3 uf = haveFluid ? Vec3(f.fluidVelocity.get(i)) : Vec3::Zero();
     mutableVec(p.velocity, i) = implicitDragHalfKick(p.velocity.get(i), force, k, uf, m, dt);
@@ -39,18 +42,8 @@ void drift(Vec3View position, ConstVec3View velocity, double dt) {
   for (std::size_t k = 0; k < 3 * position.n; ++k) position.data[k] += dt * velocity.data[k];   // Table 2, step 2
 }
 
-void halfKickAndDrift(const ParticleArrays& p, const ParticleForcing& f, double dt) {
-  const HalfKick kick{p, f, dt};
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    kick(i);   // Table 2, step 1
-    double* r = p.position.at(i);
-    const double* v = p.velocity.at(i);
-    for (int a = 0; a < 3; ++a) r[a] += dt * v[a];   // step 2
-  }
-}
-
-std::size_t halfKickDriftAndWalls(const ParticleArrays& p, const ParticleForcing& f, double dt, const Grid& grid,
-                                  const WallSet& walls) {
+std::size_t halfKickAndDrift(const ParticleArrays& p, const ParticleForcing& f, double dt, const Grid* grid,
+                             const WallSet* walls) {
   const HalfKick kick{p, f, dt};
   std::size_t collisions = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -58,7 +51,7 @@ std::size_t halfKickDriftAndWalls(const ParticleArrays& p, const ParticleForcing
     double* r = p.position.at(i);
     double* v = p.velocity.at(i);
     for (int a = 0; a < 3; ++a) r[a] += dt * v[a];   // step 2
-    collisions += applyWallsToParticle(grid, walls, r, v, p.radius[i]);   // section 9
+    if (walls) collisions += applyWallsToParticle(*grid, *walls, r, v, p.radius[i]);   // section 9
   }
   return collisions;
 }

@@ -63,14 +63,9 @@ void Stepper::sortByHomeCell(std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) order_[cellStart_[homeCell_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
-void Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing) {
+std::size_t Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing, bool withWalls) {
   ensureCapacity(p.size());
-  halfKickAndDrift(p, forcing, options_.dt);   // Table 2, steps 1 and 2
-}
-
-std::size_t Stepper::beginStepWithWalls(const ParticleArrays& p, const ParticleForcing& forcing) {
-  ensureCapacity(p.size());
-  return halfKickDriftAndWalls(p, forcing, options_.dt, grid_, options_.walls);   // Table 2 steps 1-2, section 9
+  return halfKickAndDrift(p, forcing, options_.dt, &grid_, withWalls ? &options_.walls : nullptr);   // Table 2, steps 1-2
 }
 
 void Stepper::accumulate(const ParticleArrays& p) {
@@ -99,35 +94,24 @@ void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forci
   recordAndHalfKick(p, forcing, options_.dt, halfStepVelocity_.data());   // Table 2, step 5: u'
 }
 
-namespace {
-StepReport reportOf(const CollisionCounts& counts) {
+// The positions are still those of accumulate(), hence the same stencils;
+// v(t+dt/2) was recorded by finishVerlet().
+StepReport Stepper::applyCollisions(const ParticleArrays& p, bool withWalls) {
+  const CollisionCounts counts = applyCollisionUpdates(
+      grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(), options_.dt, options_.collision,
+      options_.positionUpdate == PositionUpdate::Corrected, withWalls ? &options_.walls : nullptr);
   StepReport report;
   report.limitedCorrections = counts.limited;
   report.wrongDirection = counts.wrongDirection;
   report.wallCollisions = counts.wallCollisions;
   return report;
 }
-}  // namespace
-
-// The positions are still those of accumulate(), hence the same stencils;
-// v(t+dt/2) was recorded by finishVerlet().
-StepReport Stepper::applyCollisions(const ParticleArrays& p) {
-  return reportOf(applyCollisionUpdates(grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(),
-                                        options_.dt, options_.collision,
-                                        options_.positionUpdate == PositionUpdate::Corrected));
-}
-
-StepReport Stepper::applyCollisionsAndWalls(const ParticleArrays& p) {
-  return reportOf(applyCollisionUpdates(grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(),
-                                        options_.dt, options_.collision,
-                                        options_.positionUpdate == PositionUpdate::Corrected, &options_.walls));
-}
 
 std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, options_.walls, p); }
 
 StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forcing) {
   finishVerlet(p, forcing);
-  StepReport report = applyCollisionsAndWalls(p);
+  StepReport report = applyCollisions(p, true);
   report.viscousCappedCells = viscousCapped_;
   return report;
 }

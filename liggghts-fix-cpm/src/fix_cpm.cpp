@@ -174,11 +174,9 @@ cpm::ParticleForcing FixCPM::particleForcing()
     forcing.nonDragForce = {n ? atom->f[0] : nullptr, n};
     return forcing;
   }
-  nonDragForce_.resize(3 * n);
-  double **f = atom->f, **fExplicit = explicitForce_->array_atom;
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) nonDragForce_[3 * i + a] = f[i][a] + fExplicit[i][a];
-  forcing.nonDragForce = {nonDragForce_.data(), n};
+  // read in place: the half kick adds the two (no copy of f + f_explicit)
+  forcing.nonDragForce = {n ? atom->f[0] : nullptr, n};
+  forcing.explicitForce = {n ? explicitForce_->array_atom[0] : nullptr, n};
   forcing.dragCoefficient = {dragCoefficient_->vector_atom, n};
   forcing.fluidVelocity = {n ? fluidVelocity_->array_atom[0] : nullptr, n};
   return forcing;
@@ -203,7 +201,7 @@ void FixCPM::initial_integrate(int)
   const auto t = Clock::now();
   // Table 2 steps 1-2, then section 9 at once: an atom drifted past a wall
   // would be lost at the next exchange.
-  stepWallCollisions_ = stepper_->beginStepWithWalls(particleArrays(), particleForcing());
+  stepWallCollisions_ = stepper_->beginStep(particleArrays(), particleForcing(), true);
   lap(KICK_DRIFT_WALLS, t);
 }
 
@@ -219,7 +217,7 @@ void FixCPM::final_integrate()
   stopIfCellSumsNotFinite();        // before any particle is updated from them
   t = lap(CELL_FIELDS, t);
   stepper_->finishVerlet(p, particleForcing());                       // Table 2 step 5
-  const cpm::StepReport report = stepper_->applyCollisionsAndWalls(p);   // sections 7 and 9
+  const cpm::StepReport report = stepper_->applyCollisions(p, true);     // sections 7 and 9
   lap(COLLISIONS_WALLS, t);
   updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
   writeCellFieldsIfDue();
@@ -300,20 +298,18 @@ void FixCPM::writeCellFieldsIfDue()
 
 // Bytes this rank's fix holds: the stepper's per-particle buffers (32 per
 // particle) and per-cell fields (about 700 per cell, every rank holds the
-// whole grid), and in coupled mode F_nd (24 per particle). LIGGGHTS adds it
+// whole grid); the coupling's arrays are read in place. LIGGGHTS adds it
 // to the "Memory usage per processor" line; setup() prints the split.
 double FixCPM::memory_usage()
 {
-  double bytes = double(nonDragForce_.capacity()) * sizeof(double);
-  if (stepper_) bytes += double(stepper_->particleBufferBytes()) + double(stepper_->cellBufferBytes());
-  return bytes;
+  return stepper_ ? double(stepper_->particleBufferBytes()) + double(stepper_->cellBufferBytes()) : 0.0;
 }
 
 void FixCPM::printMemory()
 {
   if (comm->me != 0 || !stepper_) return;
   const double particles = double(std::max(atom->nlocal, 1));
-  const double perParticle = (double(stepper_->particleBufferBytes()) + double(nonDragForce_.capacity()) * sizeof(double)) / particles;
+  const double perParticle = double(stepper_->particleBufferBytes()) / particles;
   const double perCell = double(stepper_->cellBufferBytes()) / double(stepper_->grid().numCells());
   char msg[256];
   snprintf(msg, sizeof msg,

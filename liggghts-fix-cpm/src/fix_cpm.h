@@ -61,7 +61,6 @@ class FixCPM : public Fix {
 
   // coupled mode: the per-atom arrays the CFD coupling writes
   class FixPropertyAtom *dragCoefficient_, *fluidVelocity_, *explicitForce_;
-  std::vector<double> nonDragForce_;   // f + explicit coupling force, coupled mode only
 
   // global output vector (thermo), see compute_vector()
   double maxEpsS_, meanTheta_;

@@ -75,7 +75,7 @@ int main(int argc, char *argv[])
         p.primitiveFieldRef() = 3 + (mesh.C().primitiveField() & exact);
         p.correctBoundaryConditions();
         volVectorField g("gCheck", fvc::grad(p));
-        const patchPressureProbe probe(mesh, patchi);
+        const patchPressureExtrapolation probe(mesh, patchi);
         // the component normal to the patch (the tangential ones of cells
         // that also touch a wall stay halved: the correction is for the patch)
         const vectorField nf(mesh.boundary()[patchi].nf());   // empty on a rank without patch faces

@@ -18,6 +18,7 @@ namespace cpm {
 // mean zero (a dry granular run has only gravity).
 struct ParticleForcing {
   ConstVec3View nonDragForce;       // e.g. -V_i grad p|_i, or LIGGGHTS' f [N]
+  ConstVec3View explicitForce;      // optional second part of F_nd, added to it (fix cpm: the coupling's) [N]
   ConstScalarView dragCoefficient;  // K_i = V_i beta / eps_s [kg/s]
   ConstVec3View fluidVelocity;      // u_f|_i [m/s]
   Vec3 gravity = Vec3::Zero();      // g [m/s^2], added as m_i g
@@ -35,12 +36,11 @@ void drift(Vec3View position, ConstVec3View velocity, double dt);
 
 // The same steps fused into one pass over the particles (the same
 // arithmetic per particle as the separate calls):
-// halfKick then drift (Table 2 steps 1-2) ...
-void halfKickAndDrift(const ParticleArrays& particles, const ParticleForcing& forcing, double dt);
-// ... the same with each particle's wall collisions (section 9) right after
-// its drift, returning their number ...
-std::size_t halfKickDriftAndWalls(const ParticleArrays& particles, const ParticleForcing& forcing, double dt,
-                                  const Grid& grid, const WallSet& walls);
+// halfKick then drift (Table 2 steps 1-2), with walls (not nullptr) each
+// particle's wall collisions (section 9) right after its drift; returns
+// their number ...
+std::size_t halfKickAndDrift(const ParticleArrays& particles, const ParticleForcing& forcing, double dt,
+                             const Grid* grid = nullptr, const WallSet* walls = nullptr);
 // ... and step 5 after copying each v(t+dt/2) to velocityBefore (3 per particle).
 void recordAndHalfKick(const ParticleArrays& particles, const ParticleForcing& forcing, double dt,
                        double* velocityBefore);

@@ -59,8 +59,11 @@ class Stepper {
   // Grows the per-particle work buffers (the only call that allocates).
   void reserve(std::size_t particles);
 
-  // Phases, in this order.
-  void beginStep(const ParticleArrays& particles, const ParticleForcing& forcing);
+  // Phases, in this order. beginStep with withWalls applies each particle's
+  // wall collisions (section 9) right after its drift, in the same pass, and
+  // returns their number (fix cpm: no atom may be past a wall at LIGGGHTS'
+  // exchange); without, it returns 0.
+  std::size_t beginStep(const ParticleArrays& particles, const ParticleForcing& forcing, bool withWalls = false);
   void accumulate(const ParticleArrays& particles);
   double* cellSums() { return cellSums_.data(); }               // kCellSumStride * numCells doubles
   std::size_t cellSumCount() const { return cellSums_.size(); }
@@ -70,16 +73,11 @@ class Stepper {
   // v(t+dt/2) is taken from their velocities at the start of endStep().
   StepReport endStep(const ParticleArrays& particles, const ParticleForcing& forcing);
 
-  // beginStep with each particle's wall collisions (section 9) right after
-  // its drift, in the same pass; returns their number (fix cpm: no atom may
-  // be past a wall at LIGGGHTS' exchange).
-  std::size_t beginStepWithWalls(const ParticleArrays& particles, const ParticleForcing& forcing);
-  // applyCollisions then applyWalls, fused into one pass (endStep's last two).
-  StepReport applyCollisionsAndWalls(const ParticleArrays& particles);
-
-  // endStep's parts, for callers (and the benchmark) that time them.
+  // endStep's parts, for callers (and the benchmark) that time them;
+  // applyCollisions with withWalls also does applyWalls' work, particle by
+  // particle in the same pass (endStep's last two, fused).
   void finishVerlet(const ParticleArrays& particles, const ParticleForcing& forcing);   // Table 2 step 5
-  StepReport applyCollisions(const ParticleArrays& particles);                         // section 7 + position
+  StepReport applyCollisions(const ParticleArrays& particles, bool withWalls = false);  // section 7 + position
   std::size_t applyWalls(const ParticleArrays& particles);                              // section 9
 
   // All phases with the same forcing for both half kicks (serial caller).

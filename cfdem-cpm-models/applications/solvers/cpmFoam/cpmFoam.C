@@ -58,7 +58,7 @@ int main(int argc, char *argv[])
         );
         const label patchA = mesh.boundaryMesh().findPatchID(dpPatches[0]);
         const label patchB = mesh.boundaryMesh().findPatchID(dpPatches[1]);
-        const patchPressureProbe pressureA(mesh, patchA), pressureB(mesh, patchB);
+        const patchPressureExtrapolation pressureA(mesh, patchA), pressureB(mesh, patchB);
         autoPtr<OFstream> dpFile;
         if (Pstream::master() && patchA >= 0 && patchB >= 0)
         {
@@ -76,7 +76,7 @@ int main(int argc, char *argv[])
         (
             couplingProperties.lookupOrDefault<wordList>("extrapolatedPressurePatches", wordList())
         );
-        PtrList<patchPressureProbe> gradientCorrections(extrapolatedPatches.size());
+        PtrList<patchPressureExtrapolation> gradientCorrections(extrapolatedPatches.size());
         forAll(extrapolatedPatches, k)
         {
             const label patchi = mesh.boundaryMesh().findPatchID(extrapolatedPatches[k]);
@@ -86,7 +86,7 @@ int main(int argc, char *argv[])
                     << "extrapolatedPressurePatches: no patch " << extrapolatedPatches[k] << " in the mesh; patches: "
                     << mesh.boundaryMesh().names() << exit(FatalIOError);
             }
-            gradientCorrections.set(k, new patchPressureProbe(mesh, patchi));
+            gradientCorrections.set(k, new patchPressureExtrapolation(mesh, patchi));
             Info<< "cpmFoam: grad p of the cells on patch " << extrapolatedPatches[k]
                 << " from the extrapolated face pressure 1.5 p_P - 0.5 p_Q" << endl;
         }

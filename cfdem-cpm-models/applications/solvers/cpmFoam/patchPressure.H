@@ -1,4 +1,5 @@
-// cpmFoam: area-averaged pressure on a patch, extrapolated to the faces.
+// cpmFoam: the pressure of a patch extrapolated to its faces: the area average
+// (the reported pressure drop) and the Gauss grad p of the cells on it.
 // With a fixed-velocity inlet the patch value of p is its cell value (zero
 // normal gradient), which misses the pressure drop over the first half cell;
 // here each face gets 1.5 p_P - 0.5 p_Q from its cell P and the next cell Q
@@ -11,7 +12,7 @@
 namespace Foam
 {
 
-class patchPressureProbe
+class patchPressureExtrapolation
 {
     labelList inner_, next_;   // P and Q of each face (Q = -1: none, use p_P)
     scalarField magSf_;
@@ -21,7 +22,7 @@ class patchPressureProbe
     label patchi_ = -1;
 
 public:
-    patchPressureProbe(const fvMesh& mesh, label patchi)
+    patchPressureExtrapolation(const fvMesh& mesh, label patchi)
     {
         patchi_ = patchi;
         if (patchi < 0) return;   // the same on every rank: area_ is 0 everywhere
