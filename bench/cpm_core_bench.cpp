@@ -121,8 +121,8 @@ int main(int argc, char** argv) {
   if (args.sorted) sortInMemory(grid, bed);
   const cpm::ParticleArrays p = bed.view();
 
-  const char* names[] = {"verlet half kick + drift", "map + cell sums", "finalise: statistics, stress, faces",
-                         "second kick + collision update", "walls"};
+  const char* names[] = {"verlet half kicks + drift", "map + cell sums", "finalise: statistics, stress, faces",
+                         "collision update", "walls"};
   constexpr int kPhases = 5;
   std::vector<double> perPhase[kPhases], total;
   cpm::StepReport last;
@@ -131,12 +131,12 @@ int main(int argc, char** argv) {
     for (int s = 0; s < args.steps; ++s) {
       const auto t0 = Clock::now();
       stepper.beginStep(p, forcing);
+      stepper.finishVerlet(p, forcing);   // the default order: statistics of u' (stepper.hpp)
       const auto t1 = Clock::now();
       stepper.accumulate(p);
       const auto t2 = Clock::now();
       stepper.finalise();
       const auto t3 = Clock::now();
-      stepper.finishVerlet(p, forcing);
       last = stepper.applyCollisions(p);
       const auto t4 = Clock::now();
       last.wallCollisions = stepper.applyWalls(p);

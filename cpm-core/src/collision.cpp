@@ -128,34 +128,70 @@ std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNum
   return capped;
 }
 
-void viscousCellForces(const Grid& grid, const double* tau, const double* epsS, WallFaceStress wall, double* force) {
+namespace {
+
+// The stick limit of one face component (ViscousLimit::Stick): the momentum
+// J = dt A tau_f given to the low cell (and taken from the high one) is
+// MinMod-limited against m_red (U_hi - U_lo) / 6. With at most six faces
+// per cell, the update of the cell means is then the average of six sets of
+// disjoint pair exchanges, each of which at most equalises its pair: the
+// kinetic energy of the means cannot grow (convexity), momentum is exact.
+inline double stickLimited(double impulse, double massLo, double massHi, double uLo, double uHi, bool& cut) {
+  const double sum = massLo + massHi;
+  const double bound = sum > 0.0 ? massLo * massHi / sum * (uHi - uLo) / 6.0 : 0.0;
+  if (!(impulse * bound > 0.0)) {   // opposite signs: the exchange would drive the pair apart
+    cut = impulse != 0.0;
+    return 0.0;
+  }
+  if (std::abs(impulse) <= std::abs(bound)) return impulse;
+  cut = true;
+  return bound;
+}
+
+}  // namespace
+
+std::size_t viscousCellForces(const Grid& grid, const double* tau, const double* epsS, WallFaceStress wall,
+                              double* force, const StickLimit* stick) {
   const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
   const std::size_t stride[3] = {1, std::size_t(n[0]), std::size_t(n[0]) * n[1]};
   const double area[3] = {grid.faceArea(0), grid.faceArea(1), grid.faceArea(2)};
   const bool adjacentWall = wall == WallFaceStress::AdjacentCell;
+  const double cellVolume = grid.cellVolume();
+  std::size_t cut = 0;
+  // tau_f(b, a) A on the a-face between cells lo and hi = lo + stride[a]
+  // (section 7b: linear between the centres), stick-limited if asked; both
+  // cells compute the same value, so the sum over cells cancels.
+  const auto faceForce = [&](std::size_t lo, std::size_t hi, int a, int b, bool count) {
+    const int ba = 3 * b + a;
+    double value = area[a] * 0.5 * (tau[9 * lo + ba] + tau[9 * hi + ba]);
+    if (!stick) return value;
+    bool wasCut = false;
+    value = stickLimited(stick->dt * value, stick->bulkDensity[lo] * cellVolume, stick->bulkDensity[hi] * cellVolume,
+                         stick->solidsVelocity[3 * lo + b], stick->solidsVelocity[3 * hi + b], wasCut) / stick->dt;
+    if (count) cut += wasCut;
+    return value;
+  };
   std::size_t c = 0;
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i, ++c) {
         const int ijk[3] = {i, j, k};
-        const double* own = tau + 9 * c;
         Vec3 f = Vec3::Zero();
         for (int a = 0; a < 3; ++a) {
-          const double* below = ijk[a] > 0 ? own - 9 * stride[a] : nullptr;         // nullptr: wall face
-          const double* above = ijk[a] < n[a] - 1 ? own + 9 * stride[a] : nullptr;
+          const bool lowWall = ijk[a] == 0, highWall = ijk[a] == n[a] - 1;
           for (int b = 0; b < 3; ++b) {
-            // face stress tau_f(b, a): linear between the two cells (section 7b), on a wall face
-            // the cell's own (AdjacentCell) or 0 (Zero)
-            const int ba = 3 * b + a;
-            const double high = above ? 0.5 * (own[ba] + above[ba]) : adjacentWall ? own[ba] : 0.0;
-            const double low = below ? 0.5 * (own[ba] + below[ba]) : adjacentWall ? own[ba] : 0.0;
-            // eq. 28: tau_f . S_f with S_f = +A e_a on the high face, -A e_a on the low face
-            f[b] += area[a] * (high - low);
+            // eq. 28: tau_f . S_f with S_f = +A e_a on the high face, -A e_a on the low face;
+            // a wall face carries the cell's own stress (AdjacentCell) or none (Zero)
+            const double wallValue = adjacentWall ? area[a] * tau[9 * c + 3 * b + a] : 0.0;
+            const double high = highWall ? wallValue : faceForce(c, c + stride[a], a, b, true);
+            const double low = lowWall ? wallValue : faceForce(c - stride[a], c, a, b, false);
+            f[b] += high - low;
           }
         }
         if (!(epsS[c] > 0.0)) f.setZero();   // no particles to carry it [choice]
         Eigen::Map<Vec3>(force + 3 * c) = f;
       }
+  return cut;
 }
 
 void CollisionFieldStorage::pack(const Grid& grid, const CellFields& cells, const FaceVectorField& pressureGradient,

@@ -82,8 +82,11 @@ void Stepper::finalise() {
   viscousCapped_ = capViscousStress(grid_, options_.dt, options_.collision.maxViscousDiffusionNumber, cells_);
   faceGradient(grid_, cells_.pressure.data(), pressureGradient_);                 // section 7a
   faceGradient(grid_, cells_.epsS.data(), epsGradient_);
-  viscousCellForces(grid_, cells_.viscousStress.data(), cells_.epsS.data(), options_.collision.wallStress,
-                    cells_.viscousForce.data());                                  // section 7b, eq. 28
+  const StickLimit stick{cells_.solidsVelocity.data(), cells_.bulkDensity.data(), options_.dt};
+  viscousLimitedFaces_ = viscousCellForces(
+      grid_, cells_.viscousStress.data(), cells_.epsS.data(), options_.collision.wallStress,
+      cells_.viscousForce.data(),
+      options_.collision.viscousLimit == ViscousLimit::Stick ? &stick : nullptr);   // section 7b, eq. 28
   collisionFields_.pack(grid_, cells_, pressureGradient_, epsGradient_);
 }
 
@@ -109,18 +112,20 @@ StepReport Stepper::applyCollisions(const ParticleArrays& p, bool withWalls) {
 
 std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, options_.walls, p); }
 
-StepReport Stepper::endStep(const ParticleArrays& p, const ParticleForcing& forcing) {
-  finishVerlet(p, forcing);
+StepReport Stepper::endStep(const ParticleArrays& p) {
   StepReport report = applyCollisions(p, true);
   report.viscousCappedCells = viscousCapped_;
+  report.viscousLimitedFaces = viscousLimitedFaces_;
   return report;
 }
 
 StepReport Stepper::step(const ParticleArrays& p, const ParticleForcing& forcing) {
   beginStep(p, forcing);
+  if (statisticsFromFullStep()) finishVerlet(p, forcing);   // section 5 statistics of u'
   accumulate(p);
   finalise();
-  return endStep(p, forcing);
+  if (!statisticsFromFullStep()) finishVerlet(p, forcing);
+  return endStep(p);
 }
 
 }  // namespace cpm

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 
 #include "test_helpers.hpp"
 
@@ -152,6 +153,105 @@ TEST(ViscousForce, OpposesAShearVelocityProfile) {
     const double uy = std::sin(k * g.cellCentre(c)[0]);
     if (std::abs(uy) > 0.1) EXPECT_LT(cellForce(f, c)[1] * uy, 0.0) << c;
   }
+}
+
+// The bubbling pattern next to a side wall: a thin wall layer falls fast,
+// u_z = -U exp(-d / lambda) with d the distance to the nearer y-wall, under
+// the stress of a constant viscosity (the fitted gradient of each cell). The
+// power sum_c F_c . U_c of the wall cells must not be positive. With the
+// wall cell's own stress on the wall face (AdjacentCell) the wall face pushes
+// the falling layer down, along its motion, harder than the inner face holds
+// it back: energy is injected.
+TEST(ViscousForce, WallFacesOfTheDefaultNeverInjectEnergyIntoAFallingWallLayer) {
+  const Grid g({0, 0, 0}, {0.015, 0.15, 0.1}, {3, 15, 10});
+  const double W = 0.15, U = 0.3, mu = 0.5, lambda = 0.005;
+  std::vector<double> tau(9 * g.numCells()), eps(g.numCells(), 0.55), f(3 * g.numCells());
+  std::vector<Vec3> u(g.numCells());
+  for (std::size_t c = 0; c < g.numCells(); ++c) {
+    const double y = g.cellCentre(c)[1], d = std::min(y, W - y), towardsBulk = y < 0.5 * W ? 1.0 : -1.0;
+    u[c] = Vec3(0, 0, -U * std::exp(-d / lambda));
+    Mat3 gradU = Mat3::Zero();
+    gradU(1, 2) = towardsBulk * U / lambda * std::exp(-d / lambda);   // d u_z / d y
+    setStress(tau, c, mu * 2.0 * strainRateDeviator(gradU));
+  }
+  const auto wallPower = [&](WallFaceStress wall) {
+    viscousCellForces(g, tau.data(), eps.data(), wall, f.data());
+    double power = 0.0;
+    for (std::size_t c = 0; c < g.numCells(); ++c) {
+      const int j = g.ijk(c)[1];
+      if (j == 0 || j == g.cells(1) - 1) power += cellForce(f, c).dot(u[c]);
+    }
+    return power;
+  };
+  EXPECT_GT(wallPower(WallFaceStress::AdjacentCell), 0.0) << "the injection this test guards against";
+  EXPECT_LT(wallPower(CollisionOptions{}.wallStress), 0.0);
+}
+
+// Random stresses far beyond any sticking (an over-packed bed): the stick
+// limit keeps the cell forces' momentum sum at zero and the kinetic energy
+// of the cell means, after dU_c = dt F_c / M_c, at most what it was; the
+// plain sum throws the means apart.
+TEST(ViscousForce, StickLimitConservesMomentumAndNeverAddsKineticEnergy) {
+  const Grid g = cubeGrid();
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> fraction(0.3, 0.64);
+  const std::size_t N = g.numCells();
+  std::vector<double> tau(9 * N), eps(N), bulk(N), U(3 * N), f(3 * N);
+  for (std::size_t c = 0; c < N; ++c) {
+    eps[c] = fraction(rng);
+    bulk[c] = 2526.0 * eps[c];
+    for (int a = 0; a < 3; ++a) U[3 * c + a] = 0.1 * n(rng);
+    Mat3 t;
+    for (int k = 0; k < 9; ++k) t.data()[k] = 1e6 * n(rng);
+    setStress(tau, c, 0.5 * (t + t.transpose()));
+  }
+  const double dt = 2e-4, V = g.cellVolume();
+  const auto after = [&](const StickLimit* stick, std::size_t* cut) {
+    const std::size_t cuts = viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::Zero, f.data(), stick);
+    if (cut) *cut = cuts;
+    double energy = 0.0;
+    Vec3 momentum = Vec3::Zero(), scale = Vec3::Zero();
+    for (std::size_t c = 0; c < N; ++c) {
+      const double M = bulk[c] * V;
+      const Vec3 u1 = Eigen::Map<const Vec3>(&U[3 * c]) + dt / M * cellForce(f, c);
+      energy += 0.5 * M * u1.squaredNorm();
+      momentum += dt * cellForce(f, c);
+      scale += dt * cellForce(f, c).cwiseAbs();
+    }
+    return std::make_tuple(energy, momentum, scale);
+  };
+  double before = 0.0;
+  for (std::size_t c = 0; c < N; ++c) before += 0.5 * bulk[c] * V * Eigen::Map<const Vec3>(&U[3 * c]).squaredNorm();
+  const StickLimit stick{U.data(), bulk.data(), dt};
+  std::size_t cut = 0;
+  const auto [limitedEnergy, momentum, scale] = after(&stick, &cut);
+  EXPECT_GT(cut, 0u);
+  EXPECT_LE(limitedEnergy, before * (1 + 1e-12));
+  EXPECT_LT(limitedEnergy, before);   // it does dissipate
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(momentum[a]), 1e-12 * scale.sum()) << a;
+  const double plainEnergy = std::get<0>(after(nullptr, nullptr));
+  EXPECT_GT(plainEnergy, 10 * before);
+}
+
+// A smooth, moderate shear (the stress of a dense bed, a few Pa s) is below
+// the stick limit everywhere: the limit cuts nothing and changes nothing.
+TEST(ViscousForce, StickLimitLeavesModerateExchangesAlone) {
+  const Grid g({0, 0, 0}, {0.2, 0.01, 0.01}, {20, 1, 1});
+  const double k = 2 * M_PI / 0.2, mu = 3.0, U = 0.1;
+  const std::size_t N = g.numCells();
+  std::vector<double> tau(9 * N), eps(N, 0.58), bulk(N, 2526.0 * 0.58), u(3 * N, 0.0), plain(3 * N), limited(3 * N);
+  for (std::size_t c = 0; c < N; ++c) {
+    const double x = g.cellCentre(c)[0];
+    u[3 * c + 1] = U * std::sin(k * x + 0.3);   // no face at an extremum (equal U, round-off stress)
+    Mat3 gradU = Mat3::Zero();
+    gradU(0, 1) = U * k * std::cos(k * x + 0.3);
+    setStress(tau, c, mu * 2.0 * strainRateDeviator(gradU));
+  }
+  viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::Zero, plain.data());
+  const StickLimit stick{u.data(), bulk.data(), 2e-4};
+  EXPECT_EQ(viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::Zero, limited.data(), &stick), 0u);
+  for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_NEAR(limited[k], plain[k], 1e-12 * 1e-3) << k;   // dt F / dt
 }
 
 TEST(ViscousForce, EmptyCellsCarryNoForce) {

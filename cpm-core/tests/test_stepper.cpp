@@ -65,9 +65,10 @@ TEST(Stepper, PhasesCalledOneByOneEqualStep) {
   for (int s = 0; s < 5; ++s) {
     const StepReport ra = sa.step(a.view(), gravityOnly());
     sb.beginStep(b.view(), gravityOnly());
+    sb.finishVerlet(b.view(), gravityOnly());
     sb.accumulate(b.view());
     sb.finalise();
-    const StepReport rb = sb.endStep(b.view(), gravityOnly());
+    const StepReport rb = sb.endStep(b.view());
     EXPECT_EQ(ra.limitedCorrections, rb.limitedCorrections);
     EXPECT_EQ(ra.wallCollisions, rb.wallCollisions);
   }
@@ -85,9 +86,10 @@ TEST(Stepper, ReorderingBetweenPhases) {
   sb.beginStep(b.view(), gravityOnly());
   test::Particles reversed;   // the adaptor's atoms after a re-sort, each with its v(t+dt/2)
   for (std::size_t i = b.size(); i-- > 0;) reversed.add(b.position(i), b.velocity(i), b.radius[i]);
+  sb.finishVerlet(reversed.view(), gravityOnly());
   sb.accumulate(reversed.view());
   sb.finalise();
-  sb.endStep(reversed.view(), gravityOnly());
+  sb.endStep(reversed.view());
   double worst = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
     worst = std::max(worst, (a.position(i) - reversed.position(a.size() - 1 - i)).norm());
@@ -123,6 +125,8 @@ TEST(Stepper, SummingCellSumsOfTwoRanksEqualsOneRank) {
     one.step(all.view(), gravityOnly());
     rank0.beginStep(left.view(), gravityOnly());
     rank1.beginStep(right.view(), gravityOnly());
+    rank0.finishVerlet(left.view(), gravityOnly());
+    rank1.finishVerlet(right.view(), gravityOnly());
     rank0.accumulate(left.view());
     rank1.accumulate(right.view());
     for (std::size_t k = 0; k < rank0.cellSumCount(); ++k) {   // the allreduce
@@ -131,8 +135,8 @@ TEST(Stepper, SummingCellSumsOfTwoRanksEqualsOneRank) {
     }
     rank0.finalise();
     rank1.finalise();
-    rank0.endStep(left.view(), gravityOnly());
-    rank1.endStep(right.view(), gravityOnly());
+    rank0.endStep(left.view());
+    rank1.endStep(right.view());
   }
   for (std::size_t c = 0; c < g.numCells(); ++c) {
     EXPECT_NEAR(one.cells().epsS[c], rank0.cells().epsS[c], 1e-12);

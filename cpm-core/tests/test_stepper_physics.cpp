@@ -126,6 +126,53 @@ TEST(StepperPhysics, ViscousPartIsEq30AndConservesMomentum) {
   for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(momentumChange[a]), 1e-9 * sizeOfChanges.sum()) << a;
 }
 
+// A dense bed on a lattice commensurate with the cells (eps_s = 0.624 in
+// every cell, SS, p_c about 170 Pa) sheared as u_y = U sin(2 pi z / L),
+// viscous part only, no gravity: the shear's kinetic energy after 0.04 s
+// must not depend on dt over 1e-4 to 4e-4 s (the Table 3 step is 2e-4),
+// because nothing in the default viscous part scales with dt. With the
+// former cap (viscous_cap 0.0025, which scales with 1/dt) it does.
+double shearEnergyAfter(double dt, double viscousCap) {
+  const Grid g({0, 0, 0}, {0.015, 0.02, 0.1}, {3, 2, 10});   // Table 3 cells, 5 x 10 x 10 mm
+  const double d = 2.46e-3, U = 0.05, L = 0.1, T = 0.04;
+  test::Particles p;
+  for (int i = 0; i < 6; ++i)          // 2.5 mm in x
+    for (int j = 0; j < 8; ++j)        // 2.5 mm in y
+      for (int k = 0; k < 50; ++k) {   // 2 mm in z: 40 particles per cell
+        const Vec3 x((i + 0.5) * 2.5e-3, (j + 0.5) * 2.5e-3, (k + 0.5) * 2e-3);
+        p.add(x, Vec3(0, U * std::sin(2 * M_PI * x[2] / L), 0), 0.5 * d);
+      }
+  StepperOptions o;
+  o.dt = dt;
+  o.collision.pressurePart = false;
+  o.collision.maxViscousDiffusionNumber = viscousCap;
+  Stepper stepper(g, o);
+  const int steps = static_cast<int>(std::lround(T / dt));
+  for (int s = 0; s < steps; ++s) stepper.step(p.view(), ParticleForcing{});
+  double energy = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) energy += 0.5 * p.mass[i] * p.velocity(i).squaredNorm();
+  return energy;
+}
+
+TEST(StepperPhysics, ShearDecayDoesNotDependOnTheTimeStep) {
+  double initial = 0.0;
+  {
+    const double m = test::kDensity * sphereVolume(1.23e-3);
+    for (int k = 0; k < 50; ++k) initial += 48 * 0.5 * m * std::pow(0.05 * std::sin(2 * M_PI * (k + 0.5) * 2e-3 / 0.1), 2);
+  }
+  const double e1 = shearEnergyAfter(1e-4, 0.0), e2 = shearEnergyAfter(2e-4, 0.0), e4 = shearEnergyAfter(4e-4, 0.0);
+  EXPECT_LT(e2, 0.9 * initial) << "the viscous part should dissipate this shear";
+  EXPECT_NEAR(e1 / e2, 1.0, 0.05);
+  EXPECT_NEAR(e4 / e2, 1.0, 0.05);
+  // The former cap nearly switches the stress off (measured: 7% of the
+  // energy gone at dt = 2e-4 against 46% without), and how much it leaves
+  // depends on dt (5% more energy left at 4e-4 than at 1e-4)
+  const double c1 = shearEnergyAfter(1e-4, 0.0025), c2 = shearEnergyAfter(2e-4, 0.0025),
+               c4 = shearEnergyAfter(4e-4, 0.0025);
+  EXPECT_GT(c2, 0.85 * initial);
+  EXPECT_GT(c4 / c1 - 1.0, 0.03);
+}
+
 // A packed bed under gravity, both corrections on: after a step every
 // particle off the walls sits at r^n + dt u^{n+1} with its corrected
 // velocity (eq. 20), not at the Verlet position r^n + dt v(t + dt/2).

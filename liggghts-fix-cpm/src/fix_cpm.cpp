@@ -37,9 +37,11 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-// f_ID[1..4] the step's flow numbers, f_ID[5..8] the phases' wall seconds
+// f_ID[1..4] the step's flow numbers, f_ID[5..8] the phases' wall seconds,
+// f_ID[9..10] the viscous safeguards of the step
 enum OutputIndex { MAX_EPS_S = 0, MEAN_THETA, LIMITED_CORRECTIONS, WALL_COLLISIONS, FIRST_PHASE_SECONDS,
-                   NUM_OUTPUTS = FIRST_PHASE_SECONDS + FixCPM::NUM_PHASES };
+                   VISCOUS_LIMITED_FACES = FIRST_PHASE_SECONDS + FixCPM::NUM_PHASES, VISCOUS_CAPPED_CELLS,
+                   NUM_OUTPUTS };
 }
 
 FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg)
@@ -58,7 +60,7 @@ FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "fix cpm: must act on group 'all' (the CPM grid statistics take every particle)");
 
   time_integrate = 1;   // the fix is the integrator; see checkNoOtherIntegrator()
-  vector_flag = 1;      // thermo output: f_ID[1..8], see compute_vector()
+  vector_flag = 1;      // thermo output: f_ID[1..10], see compute_vector()
   size_vector = NUM_OUTPUTS;
   global_freq = 1;
   extvector = 0;
@@ -70,7 +72,34 @@ FixCPM::~FixCPM() {}
 
 int FixCPM::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | POST_RUN;
+}
+
+// The safeguards' totals over the run (docs/fix_cpm.md, "Output"): how
+// often the limiters acted, for a run to report next to its results.
+void FixCPM::post_run()
+{
+  // only at the end of a run: the coupling's open-ended run calls
+  // cleanup() after every coupled step and prints the totals itself
+  if (update->ntimestep == update->laststep) printSafeguards();
+}
+
+void FixCPM::printSafeguards() const
+{
+  if (comm->me != 0 || safeguards_.steps == 0) return;
+  const double particleSteps = safeguards_.particleSteps > 0 ? safeguards_.particleSteps : 1.0;
+  const double faceSteps = double(safeguards_.steps) * double(3 * stepper_->grid().numFaces(0) +
+                                                              3 * stepper_->grid().numFaces(1) +
+                                                              3 * stepper_->grid().numFaces(2));
+  char msg[512];
+  snprintf(msg, sizeof msg,
+           "fix cpm: safeguards over %ld steps: pressure corrections limited (eq. 27) in %.3g%% of particle-steps; "
+           "viscous face exchanges cut by the stick limit in %.3g%% of face-component-steps; "
+           "viscous cap (viscous_cap) acted on %.0f cell-steps\n",
+           safeguards_.steps, 100.0 * safeguards_.limitedCorrections / particleSteps,
+           100.0 * safeguards_.limitedFaces / faceSteps, safeguards_.cappedCells);
+  if (screen) fputs(msg, screen);
+  if (logfile) fputs(msg, logfile);
 }
 
 void FixCPM::resolveGridBounds()
@@ -210,16 +239,27 @@ void FixCPM::final_integrate()
 {
   auto t = Clock::now();
   const cpm::ParticleArrays p = particleArrays();
+  // Table 2 step 5 gives u'; by default the statistics are those of u'
+  // (docs/model.md section 5), so the second half kick comes first.
+  const bool fullStep = stepper_->statisticsFromFullStep();
+  if (fullStep) stepper_->finishVerlet(p, particleForcing());
   stepper_->accumulate(p);          // section 4/5 (a): sums of the local atoms
   sumCellStatisticsOverRanks();     // cells cut by a processor boundary
   t = lap(CELL_SUMS, t);
   stepper_->finalise();             // sections 5 (b), 6, 7 cell fields
   stopIfCellSumsNotFinite();        // before any particle is updated from them
   t = lap(CELL_FIELDS, t);
-  stepper_->finishVerlet(p, particleForcing());                       // Table 2 step 5
+  if (!fullStep) stepper_->finishVerlet(p, particleForcing());
   const cpm::StepReport report = stepper_->applyCollisions(p, true);     // sections 7 and 9
   lap(COLLISIONS_WALLS, t);
   updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
+  viscousLimitedFaces_ = double(stepper_->viscousLimitedFaces());   // global: the cell fields are
+  viscousCappedCells_ = double(stepper_->viscousCappedCells());
+  safeguards_.steps += 1;
+  safeguards_.particleSteps += double(atom->natoms);
+  safeguards_.limitedCorrections += limitedCorrections_;
+  safeguards_.limitedFaces += viscousLimitedFaces_;
+  safeguards_.cappedCells += viscousCappedCells_;
   writeCellFieldsIfDue();
 }
 
@@ -268,7 +308,8 @@ void FixCPM::updateGlobalOutput(long limited, long walls)
 // [3] limited pressure corrections and [4] wall collisions in the last step;
 // [5..8] wall seconds on this rank since the fix was made in the first half
 // kick, drift and walls; cell sums; cell fields; the second half kick,
-// collision update and walls (phaseSeconds()).
+// collision update and walls (phaseSeconds()); [9] viscous face exchanges
+// cut by the stick limit and [10] cells capped by viscous_cap in the last step.
 double FixCPM::compute_vector(int n)
 {
   switch (n) {
@@ -276,6 +317,8 @@ double FixCPM::compute_vector(int n)
     case MEAN_THETA: return meanTheta_;
     case LIMITED_CORRECTIONS: return limitedCorrections_;
     case WALL_COLLISIONS: return wallCollisions_;
+    case VISCOUS_LIMITED_FACES: return viscousLimitedFaces_;
+    case VISCOUS_CAPPED_CELLS: return viscousCappedCells_;
     default:
       if (n >= FIRST_PHASE_SECONDS && n < NUM_OUTPUTS) return phaseSeconds_[n - FIRST_PHASE_SECONDS];
       return 0.0;

@@ -38,11 +38,14 @@ class FixCPM : public Fix {
   void setup(int);
   void initial_integrate(int);
   void final_integrate();
+  void post_run();
   void reset_dt();
   double compute_vector(int);
   double memory_usage();
 
   const cfdcpm::FixCpmOptions &options() const { return options_; }
+  // The safeguards' totals since the fix was made (screen and log, rank 0).
+  void printSafeguards() const;
   // Grid bounds in use (the box, or the 'bounds' keyword), for the CFD
   // coupling's check that the CPM grid is the CFD mesh.
   const double *gridLo() const { return gridLo_; }
@@ -66,6 +69,11 @@ class FixCPM : public Fix {
   double maxEpsS_, meanTheta_;
   double limitedCorrections_, wallCollisions_;
   long stepWallCollisions_;            // wall collisions found in initial_integrate
+  double viscousLimitedFaces_ = 0.0, viscousCappedCells_ = 0.0;
+  struct SafeguardTotals {               // over the run, for post_run()'s summary
+    long steps = 0;
+    double particleSteps = 0.0, limitedCorrections = 0.0, limitedFaces = 0.0, cappedCells = 0.0;
+  } safeguards_;
 
   using Clock = std::chrono::steady_clock;
   std::array<double, NUM_PHASES> phaseSeconds_{};

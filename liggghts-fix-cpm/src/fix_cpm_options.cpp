@@ -126,9 +126,19 @@ const std::map<std::string, Handler>& handlers() {
       {"limiter", [](ArgReader& r, FixCpmOptions& o) { o.limiter = r.choice("limiter", cpm::limiterNames()); }},
       {"minmod", [](ArgReader& r, FixCpmOptions& o) { o.minMod = r.choice("minmod", cpm::minModNames()); }},
       {"viscous_cap", [](ArgReader& r, FixCpmOptions& o) { o.viscousCap = r.number("D (0: no cap)"); }},
+      {"viscous_limit",
+       [](ArgReader& r, FixCpmOptions& o) { o.viscousStickLimit = r.choice("viscous limit", {"stick", "none"}) == "stick"; }},
+      {"viscous_wall",
+       [](ArgReader& r, FixCpmOptions& o) {
+         o.viscousWallStress = r.choice("viscous wall stress", {"zero", "adjacent"}) == "adjacent";
+       }},
       {"position_update",
        [](ArgReader& r, FixCpmOptions& o) {
          o.correctedPositionUpdate = r.choice("position update", {"corrected", "verlet"}) == "corrected";
+       }},
+      {"statistics_velocity",
+       [](ArgReader& r, FixCpmOptions& o) {
+         o.statisticsFromFullStep = r.choice("statistics velocity", {"full", "half"}) == "full";
        }},
       {"correction",
        [](ArgReader& r, FixCpmOptions& o) {

@@ -25,8 +25,11 @@ cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const Pa
   s.collision.limiter = cpm::limiterFromName(o.limiter);
   s.collision.minMod = cpm::minModFromName(o.minMod);
   s.collision.maxViscousDiffusionNumber = o.viscousCap;
+  s.collision.viscousLimit = o.viscousStickLimit ? cpm::ViscousLimit::Stick : cpm::ViscousLimit::None;
+  s.collision.wallStress = o.viscousWallStress ? cpm::WallFaceStress::AdjacentCell : cpm::WallFaceStress::Zero;
   s.collision.pressurePart = o.correction == "both" || o.correction == "pressure";
   s.collision.viscousPart = o.correction == "both" || o.correction == "viscous";
+  s.statisticsVelocity = o.statisticsFromFullStep ? cpm::StatisticsVelocity::FullStep : cpm::StatisticsVelocity::HalfStep;
   s.positionUpdate = o.correctedPositionUpdate ? cpm::PositionUpdate::Corrected : cpm::PositionUpdate::Verlet;
   for (int f = 0; f < NUM_WALL_FACES; ++f) {     // section 9
     s.walls[f].restitution = o.walls[f].restitution;

@@ -57,6 +57,10 @@ TEST(FixCpmOptions, DefaultsAreTable3) {
   EXPECT_DOUBLE_EQ(o.restitution, 0.97);
   EXPECT_EQ(o.limiter, "absolute");
   EXPECT_TRUE(o.correctedPositionUpdate);
+  EXPECT_TRUE(o.statisticsFromFullStep);   // docs/model.md section 5
+  EXPECT_TRUE(o.viscousStickLimit);        // section 7b
+  EXPECT_FALSE(o.viscousWallStress);
+  EXPECT_DOUBLE_EQ(o.viscousCap, 0.0);
   EXPECT_FALSE(o.coupled);
   for (const auto& w : o.walls) {
     EXPECT_DOUBLE_EQ(w.restitution, 0.97);
@@ -69,7 +73,12 @@ TEST(FixCpmOptions, ParsesEveryKeyword) {
   const FixCpmOptions o = parseFixCpmOptions(words(
       "cells 2 3 4 bounds 0 1 0 2 -1 3 stress hc eps_max 0.62 delta 1e-6 hc_pstar 20 hc_beta 3 "
       "ss_fr 0.1 ss_r 2.5 ss_s 4 ss_eps_min 0.45 ss_phi 30 restitution 0.9 limiter relative "
-      "position_update verlet wall all 0.8 0.2 0.1 wall zlo 0.5 0.6 0.0 gas coupled vtk 100 out/cells"));
+      "position_update verlet wall all 0.8 0.2 0.1 wall zlo 0.5 0.6 0.0 gas coupled vtk 100 out/cells "
+      "statistics_velocity half viscous_limit none viscous_wall adjacent viscous_cap 0.0025"));
+  EXPECT_FALSE(o.statisticsFromFullStep);
+  EXPECT_FALSE(o.viscousStickLimit);
+  EXPECT_TRUE(o.viscousWallStress);
+  EXPECT_DOUBLE_EQ(o.viscousCap, 0.0025);
   EXPECT_FALSE(o.boundsFromBox);
   EXPECT_DOUBLE_EQ(o.bounds[4], -1.0);
   EXPECT_DOUBLE_EQ(o.bounds[5], 3.0);
@@ -114,6 +123,9 @@ TEST(FixCpmOptions, ErrorsNameTheProblem) {
       {"cells 3 15 45 gas fluid", "unknown gas mode 'fluid' (valid: none, coupled)"},
       {"cells 3 15 45 ss_eps_min 0.7", "ss_eps_min (0.700000) must be below eps_max"},
       {"cells 3 15 45 vtk -1 out", "keyword 'vtk' expects a non-negative step count"},
+      {"cells 3 15 45 viscous_limit cap", "unknown viscous limit 'cap' (valid: stick, none)"},
+      {"cells 3 15 45 viscous_wall slip", "unknown viscous wall stress 'slip' (valid: zero, adjacent)"},
+      {"cells 3 15 45 statistics_velocity mid", "unknown statistics velocity 'mid' (valid: full, half)"},
   };
   for (const Case& c : cases) {
     const std::string msg = errorOf(c.line);

@@ -38,23 +38,38 @@ enum class MinModVariant { Tvd, OpenFoam };
 MinModVariant minModFromName(const std::string& name);   // "tvd" | "openfoam" (minModNames(), enumerator order)
 const std::vector<std::string>& minModNames();
 
-// Stress on wall faces in the Gauss sum of section 7b [choice]:
-// AdjacentCell (zero gradient, default: a uniform stress gives no force in
-// wall cells either) or Zero (traction-free walls).
+// Stress on wall faces in the Gauss sum of section 7b [choice]: Zero
+// (traction-free: the walls act on the particles through section 9 only,
+// default) or AdjacentCell (zero gradient: the wall cell's own stress, which
+// pushes a wall layer along its motion where the layer moves against the
+// shear of the bulk, e.g. down at the walls of a bubbling bed, and so
+// injects energy; docs/model.md section 7).
 enum class WallFaceStress { AdjacentCell, Zero };
+
+// Limit of the viscous momentum exchange across a face, section 7b [choice]:
+// Stick (default): each face's exchange of each velocity component is
+// MinMod-limited against a sixth of the exchange that would give the two
+// cells one common velocity (J <= m_red |U_hi - U_lo| / 6, m_red the
+// reduced mass of the two cells' mapped solids): the exchange never
+// reverses their relative velocity, whatever dt and mu_s, and the viscous
+// part conserves momentum and never adds kinetic energy to the cell means.
+// None: the plain eq. 28 sum.
+enum class ViscousLimit { Stick, None };
 
 struct CollisionOptions {
   double restitution = 0.97;                 // e, particle-particle (Table 3)
   LimiterVariant limiter = LimiterVariant::Absolute;
   MinModVariant minMod = MinModVariant::Tvd;
-  WallFaceStress wallStress = WallFaceStress::AdjacentCell;
+  WallFaceStress wallStress = WallFaceStress::Zero;
+  ViscousLimit viscousLimit = ViscousLimit::Stick;
   bool pressurePart = true;                  // apply du_I' (section 7a)
   bool viscousPart = true;                   // apply du_II (section 7b)
-  // [choice] stability cap of the explicit viscous update (section 7b): the
-  // cell coefficient 2 eps_s mu_s is limited so that the diffusion number
-  // (2 eps_s mu_s / (rho_p eps_s)) dt sum_a 1/h_a^2 stays <= this. Only
-  // over-packed cells (where SS's p_c diverges) reach it. <= 0: no cap.
-  double maxViscousDiffusionNumber = 0.0025;   // was 0.25: see docs/cpm-core.md choice 12
+  // [choice] stability cap of the explicit viscous update (section 7b), the
+  // safeguard before ViscousLimit::Stick: the cell coefficient 2 eps_s mu_s
+  // is limited so that the diffusion number (2 eps_s mu_s / (rho_p eps_s))
+  // dt sum_a 1/h_a^2 stays <= this. It scales with 1/dt. <= 0: no cap
+  // (default; 0.0025 was the default before the model issue).
+  double maxViscousDiffusionNumber = 0.0;
 };
 
 // A field on the faces of one grid: component a on the a-faces (grid.hpp).
@@ -92,11 +107,21 @@ LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity,
 // number of cells capped.
 std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells);
 
+// What ViscousLimit::Stick needs: the cells' mapped solids velocity U_s
+// (3 per cell) and mapped solids mass per volume rho_p eps_s, and dt.
+struct StickLimit {
+  const double* solidsVelocity;
+  const double* bulkDensity;
+  double dt;
+};
+
 // Section 7b, eq. 28: F_c = sum_faces tau_f . S_f with face stress the mean of
 // the two neighbouring cells' tau (9 per cell, row-major); cells without
 // mapped particle volume get F_c = 0 (nothing there to push). force: 3/cell.
-void viscousCellForces(const Grid& grid, const double* viscousStress, const double* epsS, WallFaceStress wallStress,
-                       double* force);
+// With a StickLimit each face's exchange is limited (ViscousLimit::Stick);
+// returns the number of face components it cut (0 without).
+std::size_t viscousCellForces(const Grid& grid, const double* viscousStress, const double* epsS,
+                              WallFaceStress wallStress, double* force, const StickLimit* stick = nullptr);
 
 // Everything the per-particle update reads, packed so that one pass over the
 // 8 corners (and one per face axis) fetches it all:

@@ -1,15 +1,17 @@
 // cpm-core: one CPM particle step, sequencing the phase functions.
 //
 // Order of one step (docs/model.md sections 8, 4, 5, 6, 7, 9):
-//   beginStep   Table 2 steps 1-2: implicit-drag half kick, drift
-//   accumulate  step 3: stencils at the new positions; raw cell sums
-//               (mapped eps_s and U_s, section 5 moments), see cell_statistics.hpp
+//   beginStep     Table 2 steps 1-2: implicit-drag half kick, drift
+//   finishVerlet  Table 2 step 5: second half kick, giving u' = v(t+dt)
+//   accumulate    step 3: stencils at the new positions; raw cell sums
+//                 (mapped eps_s and U_s, section 5 moments of u'), see cell_statistics.hpp
 //   -- a parallel caller sums cellSums() over ranks here --
-//   finalise    section 5 statistics, section 6 stress, face gradients of
-//               p_s and eps_s, section 7b viscous cell forces
-//   endStep     Table 2 step 5 (second half kick, giving u'), section 7
-//               collision update, position update, section 9 walls
-// step() runs all four for a serial caller.
+//   finalise      section 5 statistics, section 6 stress, face gradients of
+//                 p_s and eps_s, section 7b viscous cell forces
+//   endStep       section 7 collision update, position update, section 9 walls
+// step() runs them all for a serial caller. With StatisticsVelocity::HalfStep
+// (the order before the model issue) finishVerlet comes after finalise, and
+// the statistics are those of v(t+dt/2).
 //
 // The stepper owns every work buffer; after reserve(n) (or the first step
 // with n particles) a step with at most n particles does no heap allocation.
@@ -34,6 +36,12 @@ namespace cpm {
 // stops over-packing); Verlet: keep r^n + dt v(t+dt/2).
 enum class PositionUpdate { Corrected, Verlet };
 
+// Section 5 [choice]: the velocities the cell statistics (U_s, grad u_s,
+// Theta) are taken from. FullStep: u' = v(t+dt), after the second half kick,
+// the velocities the collision update of section 7 corrects (the paper's
+// order, default). HalfStep: v(t+dt/2), before it.
+enum class StatisticsVelocity { FullStep, HalfStep };
+
 struct StepperOptions {
   double dt = 2e-4;                 // Table 3 fluid time step [s]
   std::string stressModel = "ss";   // see stressModelNames()
@@ -41,6 +49,7 @@ struct StepperOptions {
   StatisticsOptions statistics;
   CollisionOptions collision;
   PositionUpdate positionUpdate = PositionUpdate::Corrected;
+  StatisticsVelocity statisticsVelocity = StatisticsVelocity::FullStep;
   WallSet walls{};                  // xlo xhi ylo yhi zlo zhi, Table 3 defaults
 };
 
@@ -49,6 +58,7 @@ struct StepReport {
   std::size_t wrongDirection = 0;       // particles moving away from denser packing: du_I' = 0
   std::size_t wallCollisions = 0;       // section 9 collisions
   std::size_t viscousCappedCells = 0;   // cells whose viscous coefficient hit the stability cap
+  std::size_t viscousLimitedFaces = 0;  // face components whose exchange ViscousLimit::Stick cut
 };
 
 class Stepper {
@@ -59,7 +69,7 @@ class Stepper {
   // Grows the per-particle work buffers (the only call that allocates).
   void reserve(std::size_t particles);
 
-  // Phases, in this order. beginStep with withWalls applies each particle's
+  // Phases, in the order of the header comment. beginStep with withWalls applies each particle's
   // wall collisions (section 9) right after its drift, in the same pass, and
   // returns their number (fix cpm: no atom may be past a wall at LIGGGHTS'
   // exchange); without, it returns 0.
@@ -70,13 +80,16 @@ class Stepper {
   void finalise();
   // The particles may have been re-ordered or migrated since beginStep()
   // (LIGGGHTS' exchange and sort between initial_ and final_integrate):
-  // v(t+dt/2) is taken from their velocities at the start of endStep().
-  StepReport endStep(const ParticleArrays& particles, const ParticleForcing& forcing);
+  // finishVerlet records v(t+dt/2) from their velocities when it is called.
+  void finishVerlet(const ParticleArrays& particles, const ParticleForcing& forcing);   // Table 2 step 5
+  // Section 7, the position update and section 9 walls (applyCollisions with
+  // walls), with the capped-cell count of finalise() in the report.
+  StepReport endStep(const ParticleArrays& particles);
+  bool statisticsFromFullStep() const { return options_.statisticsVelocity == StatisticsVelocity::FullStep; }
 
   // endStep's parts, for callers (and the benchmark) that time them;
   // applyCollisions with withWalls also does applyWalls' work, particle by
-  // particle in the same pass (endStep's last two, fused).
-  void finishVerlet(const ParticleArrays& particles, const ParticleForcing& forcing);   // Table 2 step 5
+  // particle in the same pass (endStep's two, fused).
   StepReport applyCollisions(const ParticleArrays& particles, bool withWalls = false);  // section 7 + position
   std::size_t applyWalls(const ParticleArrays& particles);                              // section 9
 
@@ -88,6 +101,10 @@ class Stepper {
   const StressModel& stressModel() const { return *stress_; }
   // Finalised per-cell fields (eps_s, U_s, p_s, Theta, |S|, ...), valid after finalise().
   const CellFields& cells() const { return cells_; }
+  // Safeguards of the last finalise(): cells capped by maxViscousDiffusionNumber,
+  // face components cut by ViscousLimit::Stick.
+  std::size_t viscousCappedCells() const { return viscousCapped_; }
+  std::size_t viscousLimitedFaces() const { return viscousLimitedFaces_; }
   const FaceVectorField& pressureGradient() const { return pressureGradient_; }
   const FaceVectorField& epsGradient() const { return epsGradient_; }
 
@@ -110,6 +127,7 @@ class Stepper {
   FaceVectorField pressureGradient_, epsGradient_;
   CollisionFieldStorage collisionFields_;
   std::size_t viscousCapped_ = 0;
+  std::size_t viscousLimitedFaces_ = 0;
   // Per particle only the home cell is stored: the stencils and volumes are
   // recomputed where they are used (cheaper than writing and re-reading
   // ~100 bytes per particle; the same function of the same position).

@@ -46,6 +46,17 @@ Foam::cpmParticleCloud::cpmParticleCloud
     pressureSeconds_(0),
     simStart_(mesh.time().value())
 {
+    {
+        // docs/cpmFoam.md "Choices": grad p at the particles from the cell
+        // values (Gauss, interpolated trilinearly) or from the face
+        // differences of p, interpolated as fix cpm interpolates grad p_s
+        const word where(couplingDict.lookupOrDefault<word>("pressureGradientAtParticles", "cell"));
+        if (where == "face") facePressureGradient_ = true;
+        else if (where != "cell")
+            FatalIOErrorInFunction(couplingDict)
+                << "pressureGradientAtParticles " << where << " is not valid: use cell or face"
+                << exit(FatalIOError);
+    }
     const word type(couplingDict.get<word>("modelType"));
     if (type == "A") modelType_ = ModelType::A;
     else if (type == "B") modelType_ = ModelType::B;
@@ -123,15 +134,31 @@ void Foam::cpmParticleCloud::pushToParticles
         v[6] = voidfraction[celli];
         v[7] = 0;
     }
+    if (facePressureGradient_)
+    {
+        const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
+        forAll(p, celli) gasLocal_[kGas*celli + 7] = rho*p[celli];
+    }
     grid_.gather(gasLocal_.data(), kGas, gasOnGrid_);
 
     const cpm::Grid& g = grid_.grid();
+    const double* faceGradient[3] = {nullptr, nullptr, nullptr};
+    if (facePressureGradient_)
+    {
+        facePressureGradient(g);
+        pressureFaceGradient_.pointers(faceGradient);
+    }
     localParticles atoms = exchange_->particles();
     for (std::size_t i = 0; i < atoms.size(); ++i)
     {
         const cpm::ParticleStencil s = cpm::computeStencil(g, atoms.position.at(i));
         double gas[kGas];
         cpm::interpolateFixed<kGas>(g, s, gasOnGrid_.data(), gas);   // docs/model.md section 4
+        if (facePressureGradient_)
+        {
+            const cpm::Vec3 gradP = cpm::interpolateFaceVector(g, s, faceGradient);
+            for (direction d = 0; d < 3; ++d) gas[3 + d] = gradP[d];
+        }
         const double* v = atoms.velocity.at(i);
         const double slip = std::sqrt
         (
@@ -153,6 +180,38 @@ void Foam::cpmParticleCloud::pushToParticles
         }
         if (modelType_ == ModelType::B) K /= std::max(gas[6], minVoidfraction_);
         atoms.dragCoefficient[i] = K;
+    }
+}
+
+
+// grad p on the grid's faces from the gathered p (gasOnGrid_ entry 7):
+// (p_c - p_{c-1}) / h between cells, and on a boundary face the value of the
+// nearest interior face of the same axis (p linear through the boundary
+// cell, as the Gauss gradient of an extrapolated patch value gives; one
+// cell along an axis: 0).
+void Foam::cpmParticleCloud::facePressureGradient(const cpm::Grid& g)
+{
+    const std::size_t n = g.numCells();
+    pressureOnGrid_.resize(n);
+    for (std::size_t c = 0; c < n; ++c) pressureOnGrid_[c] = gasOnGrid_[kGas*c + 7];
+    pressureFaceGradient_.resize(g);
+    cpm::faceGradient(g, pressureOnGrid_.data(), pressureFaceGradient_);
+    for (int a = 0; a < 3; ++a)
+    {
+        const int na = g.cells(a);
+        if (na < 2) continue;
+        std::vector<double>& f = pressureFaceGradient_.component[a];
+        const int d[3] = {a == 0, a == 1, a == 2};
+        for (int k = 0; k < g.cells(2); ++k)
+            for (int j = 0; j < g.cells(1); ++j)
+                for (int i = 0; i < g.cells(0); ++i)
+                {
+                    const int along = a == 0 ? i : a == 1 ? j : k;
+                    if (along == 0)   // the low boundary face takes the first interior face's value
+                        f[g.faceIndex(a, i, j, k)] = f[g.faceIndex(a, i + d[0], j + d[1], k + d[2])];
+                    if (along == na - 1)   // the high one the last interior face's
+                        f[g.faceIndex(a, i + d[0], j + d[1], k + d[2])] = f[g.faceIndex(a, i, j, k)];
+                }
     }
 }
 

@@ -23,6 +23,7 @@
 #include "voidFractionModel.H"
 #include "locateModel.H"
 #include "dataExchangeModel.H"
+#include "cpm/collision.hpp"   // cpm::FaceVectorField
 
 #include <chrono>
 #include <vector>
@@ -66,6 +67,11 @@ private:
     // steps of its own before; those are not the coupled run's)
     std::vector<std::pair<std::string, double>> partsAtStart_;
     scalar simStart_;
+
+    bool facePressureGradient_ = false;      // pressureGradientAtParticles face
+    std::vector<double> pressureOnGrid_;     // p (times rho) on the global grid
+    cpm::FaceVectorField pressureFaceGradient_;
+    void facePressureGradient(const cpm::Grid& g);
 
     void checkCpmGridIsMesh() const;
     void pushToParticles(const volVectorField& U, const volVectorField& gradp, const volScalarField& voidfraction);

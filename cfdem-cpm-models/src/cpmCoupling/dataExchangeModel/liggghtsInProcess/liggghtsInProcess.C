@@ -107,6 +107,7 @@ public:
             output->last_thermo = step;
         }
         lmp_->timer->barrier_stop(TIME_LOOP);
+        if (const LAMMPS_NS::FixCPM* cpm = cpmFix()) cpm->printSafeguards();   // as at the end of a run
         lmp_->update->whichflag = 0;
     }
 
