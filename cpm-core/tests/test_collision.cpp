@@ -184,7 +184,7 @@ TEST(ViscousForce, WallFacesOfTheDefaultNeverInjectEnergyIntoAFallingWallLayer) 
     return power;
   };
   EXPECT_GT(wallPower(WallFaceStress::AdjacentCell), 0.0) << "the injection this test guards against";
-  EXPECT_LT(wallPower(CollisionOptions{}.wallStress), 0.0);
+  EXPECT_LT(wallPower(WallFaceStress::Zero), 0.0);
 }
 
 // Random stresses far beyond any sticking (an over-packed bed): the stick

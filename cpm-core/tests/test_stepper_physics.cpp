@@ -146,6 +146,9 @@ double shearEnergyAfter(double dt, double viscousCap) {
   o.dt = dt;
   o.collision.pressurePart = false;
   o.collision.maxViscousDiffusionNumber = viscousCap;
+  o.collision.wallStress = WallFaceStress::Zero;   // the model issue's choices (docs/cpm-core.md choice 12)
+  o.collision.viscousLimit = viscousCap > 0.0 ? ViscousLimit::None : ViscousLimit::Stick;
+  o.statisticsVelocity = StatisticsVelocity::FullStep;
   Stepper stepper(g, o);
   const int steps = static_cast<int>(std::lround(T / dt));
   for (int s = 0; s < steps; ++s) stepper.step(p.view(), ParticleForcing{});

@@ -49,11 +49,11 @@ struct FixCpmOptions {
   double restitution = 0.97;            // e (particle-particle)
   std::string limiter = "absolute";     // absolute | relative | projected | approach
   std::string minMod = "tvd";           // tvd | openfoam
-  double viscousCap = 0.0;              // max diffusion number of the explicit viscous update (<= 0: none)
-  bool viscousStickLimit = true;        // viscous_limit stick | none
-  bool viscousWallStress = false;       // viscous_wall zero (false) | adjacent (true)
+  double viscousCap = 0.0025;           // max diffusion number of the explicit viscous update (<= 0: none)
+  bool viscousStickLimit = false;       // viscous_limit stick | none
+  bool viscousWallStress = true;        // viscous_wall zero (false) | adjacent (true)
   bool correctedPositionUpdate = true;  // position_update corrected | verlet
-  bool statisticsFromFullStep = true;   // statistics_velocity full (u' = v(t+dt)) | half (v(t+dt/2))
+  bool statisticsFromFullStep = false;  // statistics_velocity full (u' = v(t+dt)) | half (v(t+dt/2))
   std::string correction = "both";      // parts of section 7 applied: both | pressure | viscous | none
 
   std::array<WallOptions, NUM_WALL_FACES> walls{};

@@ -57,10 +57,11 @@ TEST(FixCpmOptions, DefaultsAreTable3) {
   EXPECT_DOUBLE_EQ(o.restitution, 0.97);
   EXPECT_EQ(o.limiter, "absolute");
   EXPECT_TRUE(o.correctedPositionUpdate);
-  EXPECT_TRUE(o.statisticsFromFullStep);   // docs/model.md section 5
-  EXPECT_TRUE(o.viscousStickLimit);        // section 7b
-  EXPECT_FALSE(o.viscousWallStress);
-  EXPECT_DOUBLE_EQ(o.viscousCap, 0.0);
+  // the defaults before the model issue (docs/cpm-core.md choice 12)
+  EXPECT_FALSE(o.statisticsFromFullStep);
+  EXPECT_FALSE(o.viscousStickLimit);
+  EXPECT_TRUE(o.viscousWallStress);
+  EXPECT_DOUBLE_EQ(o.viscousCap, 0.0025);
   EXPECT_FALSE(o.coupled);
   for (const auto& w : o.walls) {
     EXPECT_DOUBLE_EQ(w.restitution, 0.97);
@@ -74,11 +75,11 @@ TEST(FixCpmOptions, ParsesEveryKeyword) {
       "cells 2 3 4 bounds 0 1 0 2 -1 3 stress hc eps_max 0.62 delta 1e-6 hc_pstar 20 hc_beta 3 "
       "ss_fr 0.1 ss_r 2.5 ss_s 4 ss_eps_min 0.45 ss_phi 30 restitution 0.9 limiter relative "
       "position_update verlet wall all 0.8 0.2 0.1 wall zlo 0.5 0.6 0.0 gas coupled vtk 100 out/cells "
-      "statistics_velocity half viscous_limit none viscous_wall adjacent viscous_cap 0.0025"));
-  EXPECT_FALSE(o.statisticsFromFullStep);
-  EXPECT_FALSE(o.viscousStickLimit);
-  EXPECT_TRUE(o.viscousWallStress);
-  EXPECT_DOUBLE_EQ(o.viscousCap, 0.0025);
+      "statistics_velocity full viscous_limit stick viscous_wall zero viscous_cap 0"));
+  EXPECT_TRUE(o.statisticsFromFullStep);
+  EXPECT_TRUE(o.viscousStickLimit);
+  EXPECT_FALSE(o.viscousWallStress);
+  EXPECT_DOUBLE_EQ(o.viscousCap, 0.0);
   EXPECT_FALSE(o.boundsFromBox);
   EXPECT_DOUBLE_EQ(o.bounds[4], -1.0);
   EXPECT_DOUBLE_EQ(o.bounds[5], 3.0);

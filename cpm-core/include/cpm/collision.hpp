@@ -39,37 +39,38 @@ MinModVariant minModFromName(const std::string& name);   // "tvd" | "openfoam" (
 const std::vector<std::string>& minModNames();
 
 // Stress on wall faces in the Gauss sum of section 7b [choice]: Zero
-// (traction-free: the walls act on the particles through section 9 only,
-// default) or AdjacentCell (zero gradient: the wall cell's own stress, which
+// (traction-free: the walls act on the particles through section 9 only)
+// or AdjacentCell (default) (zero gradient: the wall cell's own stress, which
 // pushes a wall layer along its motion where the layer moves against the
 // shear of the bulk, e.g. down at the walls of a bubbling bed, and so
 // injects energy; docs/model.md section 7).
 enum class WallFaceStress { AdjacentCell, Zero };
 
 // Limit of the viscous momentum exchange across a face, section 7b [choice]:
-// Stick (default): each face's exchange of each velocity component is
+// Stick: each face's exchange of each velocity component is
 // MinMod-limited against a sixth of the exchange that would give the two
 // cells one common velocity (J <= m_red |U_hi - U_lo| / 6, m_red the
 // reduced mass of the two cells' mapped solids): the exchange never
 // reverses their relative velocity, whatever dt and mu_s, and the viscous
 // part conserves momentum and never adds kinetic energy to the cell means.
-// None: the plain eq. 28 sum.
+// None (default, with the cap): the plain eq. 28 sum.
 enum class ViscousLimit { Stick, None };
 
 struct CollisionOptions {
   double restitution = 0.97;                 // e, particle-particle (Table 3)
   LimiterVariant limiter = LimiterVariant::Absolute;
   MinModVariant minMod = MinModVariant::Tvd;
-  WallFaceStress wallStress = WallFaceStress::Zero;
-  ViscousLimit viscousLimit = ViscousLimit::Stick;
+  // The model issue's choices (Zero, Stick, no cap) are options until the
+  // dry pour-and-settle test passes with them (docs/cpm-core.md choice 12).
+  WallFaceStress wallStress = WallFaceStress::AdjacentCell;
+  ViscousLimit viscousLimit = ViscousLimit::None;
   bool pressurePart = true;                  // apply du_I' (section 7a)
   bool viscousPart = true;                   // apply du_II (section 7b)
   // [choice] stability cap of the explicit viscous update (section 7b), the
   // safeguard before ViscousLimit::Stick: the cell coefficient 2 eps_s mu_s
   // is limited so that the diffusion number (2 eps_s mu_s / (rho_p eps_s))
-  // dt sum_a 1/h_a^2 stays <= this. It scales with 1/dt. <= 0: no cap
-  // (default; 0.0025 was the default before the model issue).
-  double maxViscousDiffusionNumber = 0.0;
+  // dt sum_a 1/h_a^2 stays <= this. It scales with 1/dt. <= 0: no cap.
+  double maxViscousDiffusionNumber = 0.0025;
 };
 
 // A field on the faces of one grid: component a on the a-faces (grid.hpp).
