@@ -121,8 +121,9 @@ int main(int argc, char** argv) {
   if (args.sorted) sortInMemory(grid, bed);
   const cpm::ParticleArrays p = bed.view();
 
-  const char* names[] = {"verlet half kicks + drift", "map + cell sums", "finalise: statistics, stress, faces",
-                         "collision update", "walls"};
+  // the second half kick is in the first phase with statistics_velocity full, in the fourth with half
+  const char* names[] = {"verlet half kick + drift", "map + cell sums", "finalise: statistics, stress, faces",
+                         "second kick + collision update", "walls"};
   constexpr int kPhases = 5;
   std::vector<double> perPhase[kPhases], total;
   cpm::StepReport last;
@@ -131,12 +132,13 @@ int main(int argc, char** argv) {
     for (int s = 0; s < args.steps; ++s) {
       const auto t0 = Clock::now();
       stepper.beginStep(p, forcing);
-      stepper.finishVerlet(p, forcing);   // the default order: statistics of u' (stepper.hpp)
+      stepper.kickBeforeStatistics(p, forcing);   // in the order the options set (stepper.hpp)
       const auto t1 = Clock::now();
       stepper.accumulate(p);
       const auto t2 = Clock::now();
       stepper.finalise();
       const auto t3 = Clock::now();
+      stepper.kickAfterStatistics(p, forcing);
       last = stepper.applyCollisions(p);
       const auto t4 = Clock::now();
       last.wallCollisions = stepper.applyWalls(p);

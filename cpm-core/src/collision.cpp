@@ -58,6 +58,26 @@ void faceGradient(const Grid& grid, const double* f, FaceVectorField& out) {
   }
 }
 
+void extrapolateToBoundaryFaces(const Grid& grid, FaceVectorField& field) {
+  for (int a = 0; a < 3; ++a) {
+    const int na = grid.cells(a);
+    if (na < 2) continue;
+    std::vector<double>& f = field.component[a];
+    const int d[3] = {a == 0, a == 1, a == 2};
+    const int last = na - 1;
+    // the low face of the first cell along a takes its high face's value, the
+    // high face of the last cell its low face's (a cell's low face has the
+    // cell's own ijk, grid.hpp)
+    for (int k = 0; k < grid.cells(2); ++k)
+      for (int j = 0; j < grid.cells(1); ++j)
+        for (int i = 0; i < grid.cells(0); ++i) {
+          const int along = a == 0 ? i : a == 1 ? j : k;
+          if (along == 0) f[grid.faceIndex(a, i, j, k)] = f[grid.faceIndex(a, i + d[0], j + d[1], k + d[2])];
+          if (along == last) f[grid.faceIndex(a, i + d[0], j + d[1], k + d[2])] = f[grid.faceIndex(a, i, j, k)];
+        }
+  }
+}
+
 Vec3 minMod(const Vec3& a, const Vec3& b) {
   Vec3 m;
   for (int k = 0; k < 3; ++k)   // eq. 27, MinMod componentwise
@@ -132,18 +152,20 @@ namespace {
 
 // The stick limit of one face component (ViscousLimit::Stick): the momentum
 // J = dt A tau_f given to the low cell (and taken from the high one) is
-// MinMod-limited against m_red (U_hi - U_lo) / 6. With at most six faces
+// MinMod-limited against m_red (U_hi - U_lo) / 6, here as the force J / dt
+// against m_red (U_hi - U_lo) / (6 dt). With at most six faces
 // per cell, the update of the cell means is then the average of six sets of
 // disjoint pair exchanges, each of which at most equalises its pair: the
 // kinetic energy of the means cannot grow (convexity), momentum is exact.
-inline double stickLimited(double impulse, double massLo, double massHi, double uLo, double uHi, bool& cut) {
+inline double stickLimited(double force, double massLo, double massHi, double uLo, double uHi, double dt,
+                           bool& cut) {
   const double sum = massLo + massHi;
-  const double bound = sum > 0.0 ? massLo * massHi / sum * (uHi - uLo) / 6.0 : 0.0;
-  if (!(impulse * bound > 0.0)) {   // opposite signs: the exchange would drive the pair apart
-    cut = impulse != 0.0;
+  const double bound = sum > 0.0 ? massLo * massHi / sum * (uHi - uLo) / (6.0 * dt) : 0.0;
+  if (!(force * bound > 0.0)) {   // opposite signs: the exchange would drive the pair apart
+    cut = force != 0.0;
     return 0.0;
   }
-  if (std::abs(impulse) <= std::abs(bound)) return impulse;
+  if (std::abs(force) <= std::abs(bound)) return force;
   cut = true;
   return bound;
 }
@@ -166,8 +188,8 @@ std::size_t viscousCellForces(const Grid& grid, const double* tau, const double*
     double value = area[a] * 0.5 * (tau[9 * lo + ba] + tau[9 * hi + ba]);
     if (!stick) return value;
     bool wasCut = false;
-    value = stickLimited(stick->dt * value, stick->bulkDensity[lo] * cellVolume, stick->bulkDensity[hi] * cellVolume,
-                         stick->solidsVelocity[3 * lo + b], stick->solidsVelocity[3 * hi + b], wasCut) / stick->dt;
+    value = stickLimited(value, stick->bulkDensity[lo] * cellVolume, stick->bulkDensity[hi] * cellVolume,
+                         stick->solidsVelocity[3 * lo + b], stick->solidsVelocity[3 * hi + b], stick->dt, wasCut);
     if (count) cut += wasCut;
     return value;
   };

@@ -121,10 +121,10 @@ StepReport Stepper::endStep(const ParticleArrays& p) {
 
 StepReport Stepper::step(const ParticleArrays& p, const ParticleForcing& forcing) {
   beginStep(p, forcing);
-  if (statisticsFromFullStep()) finishVerlet(p, forcing);   // section 5 statistics of u'
+  kickBeforeStatistics(p, forcing);   // FullStep: section 5 statistics of u'
   accumulate(p);
   finalise();
-  if (!statisticsFromFullStep()) finishVerlet(p, forcing);
+  kickAfterStatistics(p, forcing);    // HalfStep
   return endStep(p);
 }
 

@@ -251,7 +251,7 @@ TEST(ViscousForce, StickLimitLeavesModerateExchangesAlone) {
   viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::Zero, plain.data());
   const StickLimit stick{u.data(), bulk.data(), 2e-4};
   EXPECT_EQ(viscousCellForces(g, tau.data(), eps.data(), WallFaceStress::Zero, limited.data(), &stick), 0u);
-  for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_NEAR(limited[k], plain[k], 1e-12 * 1e-3) << k;   // dt F / dt
+  EXPECT_EQ(plain, limited);
 }
 
 TEST(ViscousForce, EmptyCellsCarryNoForce) {

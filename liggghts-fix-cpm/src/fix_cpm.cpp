@@ -88,9 +88,10 @@ void FixCPM::printSafeguards() const
 {
   if (comm->me != 0 || safeguards_.steps == 0) return;
   const double particleSteps = safeguards_.particleSteps > 0 ? safeguards_.particleSteps : 1.0;
-  const double faceSteps = double(safeguards_.steps) * double(3 * stepper_->grid().numFaces(0) +
-                                                              3 * stepper_->grid().numFaces(1) +
-                                                              3 * stepper_->grid().numFaces(2));
+  const cpm::Grid &g = stepper_->grid();
+  double interiorFaces = 0.0;   // the stick limit acts on interior faces, 3 components each
+  for (int a = 0; a < 3; ++a) interiorFaces += 3.0 * double(g.cells(a) - 1) * double(g.numCells() / g.cells(a));
+  const double faceSteps = double(safeguards_.steps) * std::max(interiorFaces, 1.0);
   char msg[512];
   snprintf(msg, sizeof msg,
            "fix cpm: safeguards over %ld steps: pressure corrections limited (eq. 27) in %.3g%% of particle-steps; "
@@ -239,21 +240,20 @@ void FixCPM::final_integrate()
 {
   auto t = Clock::now();
   const cpm::ParticleArrays p = particleArrays();
-  // Table 2 step 5 gives u'; by default the statistics are those of u'
-  // (docs/model.md section 5), so the second half kick comes first.
-  const bool fullStep = stepper_->statisticsFromFullStep();
-  if (fullStep) stepper_->finishVerlet(p, particleForcing());
+  // Table 2 step 5 gives u': before the statistics with statistics_velocity
+  // full, after them with half (the default; docs/model.md section 5).
+  stepper_->kickBeforeStatistics(p, particleForcing());
   stepper_->accumulate(p);          // section 4/5 (a): sums of the local atoms
   sumCellStatisticsOverRanks();     // cells cut by a processor boundary
   t = lap(CELL_SUMS, t);
   stepper_->finalise();             // sections 5 (b), 6, 7 cell fields
   stopIfCellSumsNotFinite();        // before any particle is updated from them
   t = lap(CELL_FIELDS, t);
-  if (!fullStep) stepper_->finishVerlet(p, particleForcing());
+  stepper_->kickAfterStatistics(p, particleForcing());
   const cpm::StepReport report = stepper_->applyCollisions(p, true);     // sections 7 and 9
   lap(COLLISIONS_WALLS, t);
   updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
-  viscousLimitedFaces_ = double(stepper_->viscousLimitedFaces());   // global: the cell fields are
+  viscousLimitedFaces_ = double(stepper_->viscousLimitedFaces());   // global, as the summed cell fields
   viscousCappedCells_ = double(stepper_->viscousCappedCells());
   safeguards_.steps += 1;
   safeguards_.particleSteps += double(atom->natoms);

@@ -130,7 +130,7 @@ const std::map<std::string, Handler>& handlers() {
        [](ArgReader& r, FixCpmOptions& o) { o.viscousStickLimit = r.choice("viscous limit", {"stick", "none"}) == "stick"; }},
       {"viscous_wall",
        [](ArgReader& r, FixCpmOptions& o) {
-         o.viscousWallStress = r.choice("viscous wall stress", {"zero", "adjacent"}) == "adjacent";
+         o.viscousWallAdjacent = r.choice("viscous wall stress", {"zero", "adjacent"}) == "adjacent";
        }},
       {"position_update",
        [](ArgReader& r, FixCpmOptions& o) {

@@ -51,7 +51,7 @@ struct FixCpmOptions {
   std::string minMod = "tvd";           // tvd | openfoam
   double viscousCap = 0.0025;           // max diffusion number of the explicit viscous update (<= 0: none)
   bool viscousStickLimit = false;       // viscous_limit stick | none
-  bool viscousWallStress = true;        // viscous_wall zero (false) | adjacent (true)
+  bool viscousWallAdjacent = true;      // viscous_wall adjacent (true) | zero (false)
   bool correctedPositionUpdate = true;  // position_update corrected | verlet
   bool statisticsFromFullStep = false;  // statistics_velocity full (u' = v(t+dt)) | half (v(t+dt/2))
   std::string correction = "both";      // parts of section 7 applied: both | pressure | viscous | none

@@ -26,7 +26,7 @@ cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const Pa
   s.collision.minMod = cpm::minModFromName(o.minMod);
   s.collision.maxViscousDiffusionNumber = o.viscousCap;
   s.collision.viscousLimit = o.viscousStickLimit ? cpm::ViscousLimit::Stick : cpm::ViscousLimit::None;
-  s.collision.wallStress = o.viscousWallStress ? cpm::WallFaceStress::AdjacentCell : cpm::WallFaceStress::Zero;
+  s.collision.wallStress = o.viscousWallAdjacent ? cpm::WallFaceStress::AdjacentCell : cpm::WallFaceStress::Zero;
   s.collision.pressurePart = o.correction == "both" || o.correction == "pressure";
   s.collision.viscousPart = o.correction == "both" || o.correction == "viscous";
   s.statisticsVelocity = o.statisticsFromFullStep ? cpm::StatisticsVelocity::FullStep : cpm::StatisticsVelocity::HalfStep;

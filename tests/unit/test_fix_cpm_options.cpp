@@ -60,7 +60,7 @@ TEST(FixCpmOptions, DefaultsAreTable3) {
   // the defaults before the model issue (docs/cpm-core.md choice 12)
   EXPECT_FALSE(o.statisticsFromFullStep);
   EXPECT_FALSE(o.viscousStickLimit);
-  EXPECT_TRUE(o.viscousWallStress);
+  EXPECT_TRUE(o.viscousWallAdjacent);
   EXPECT_DOUBLE_EQ(o.viscousCap, 0.0025);
   EXPECT_FALSE(o.coupled);
   for (const auto& w : o.walls) {
@@ -78,7 +78,7 @@ TEST(FixCpmOptions, ParsesEveryKeyword) {
       "statistics_velocity full viscous_limit stick viscous_wall zero viscous_cap 0"));
   EXPECT_TRUE(o.statisticsFromFullStep);
   EXPECT_TRUE(o.viscousStickLimit);
-  EXPECT_FALSE(o.viscousWallStress);
+  EXPECT_FALSE(o.viscousWallAdjacent);
   EXPECT_DOUBLE_EQ(o.viscousCap, 0.0);
   EXPECT_FALSE(o.boundsFromBox);
   EXPECT_DOUBLE_EQ(o.bounds[4], -1.0);

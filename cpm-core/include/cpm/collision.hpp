@@ -86,6 +86,13 @@ struct FaceVectorField {
 // (zero-gradient wall values, as in the interpolation of section 4).
 void faceGradient(const Grid& grid, const double* cellField, FaceVectorField& out);
 
+// Each boundary face of `field` takes the value of the nearest interior face
+// of its axis (a field linear through the boundary cell; with one cell along
+// an axis the faces stay as they are). cpmFoam's grad p at the particles
+// (pressureGradientAtParticles face, docs/model.md section 2): the gas, unlike
+// p_s, has a non-zero normal gradient at the inlet and outlet.
+void extrapolateToBoundaryFaces(const Grid& grid, FaceVectorField& field);
+
 // Componentwise MinMod: 0 where the signs differ, else the smaller magnitude.
 Vec3 minMod(const Vec3& a, const Vec3& b);
 // OpenFOAM's minMod (VectorSpaceI.H / Scalar.H, v1912): componentwise

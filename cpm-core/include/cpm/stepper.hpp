@@ -82,10 +82,14 @@ class Stepper {
   // (LIGGGHTS' exchange and sort between initial_ and final_integrate):
   // finishVerlet records v(t+dt/2) from their velocities when it is called.
   void finishVerlet(const ParticleArrays& particles, const ParticleForcing& forcing);   // Table 2 step 5
+  // finishVerlet at its place in the order that StatisticsVelocity sets: a
+  // caller calls the first before accumulate() and the second after
+  // finalise(); exactly one of them runs finishVerlet.
+  void kickBeforeStatistics(const ParticleArrays& p, const ParticleForcing& f) { if (fullStep()) finishVerlet(p, f); }
+  void kickAfterStatistics(const ParticleArrays& p, const ParticleForcing& f) { if (!fullStep()) finishVerlet(p, f); }
   // Section 7, the position update and section 9 walls (applyCollisions with
   // walls), with the capped-cell count of finalise() in the report.
   StepReport endStep(const ParticleArrays& particles);
-  bool statisticsFromFullStep() const { return options_.statisticsVelocity == StatisticsVelocity::FullStep; }
 
   // endStep's parts, for callers (and the benchmark) that time them;
   // applyCollisions with withWalls also does applyWalls' work, particle by
@@ -116,6 +120,7 @@ class Stepper {
   std::size_t cellBufferBytes() const;
 
  private:
+  bool fullStep() const { return options_.statisticsVelocity == StatisticsVelocity::FullStep; }
   void ensureCapacity(std::size_t particles);
   void sortByHomeCell(std::size_t particles);
 

@@ -185,10 +185,8 @@ void Foam::cpmParticleCloud::pushToParticles
 
 
 // grad p on the grid's faces from the gathered p (gasOnGrid_ entry 7):
-// (p_c - p_{c-1}) / h between cells, and on a boundary face the value of the
-// nearest interior face of the same axis (p linear through the boundary
-// cell, as the Gauss gradient of an extrapolated patch value gives; one
-// cell along an axis: 0).
+// (p_c - p_{c-1}) / h between cells; a boundary face takes the value of the
+// nearest interior face of its axis (cpm-core, collision.hpp).
 void Foam::cpmParticleCloud::facePressureGradient(const cpm::Grid& g)
 {
     const std::size_t n = g.numCells();
@@ -196,23 +194,7 @@ void Foam::cpmParticleCloud::facePressureGradient(const cpm::Grid& g)
     for (std::size_t c = 0; c < n; ++c) pressureOnGrid_[c] = gasOnGrid_[kGas*c + 7];
     pressureFaceGradient_.resize(g);
     cpm::faceGradient(g, pressureOnGrid_.data(), pressureFaceGradient_);
-    for (int a = 0; a < 3; ++a)
-    {
-        const int na = g.cells(a);
-        if (na < 2) continue;
-        std::vector<double>& f = pressureFaceGradient_.component[a];
-        const int d[3] = {a == 0, a == 1, a == 2};
-        for (int k = 0; k < g.cells(2); ++k)
-            for (int j = 0; j < g.cells(1); ++j)
-                for (int i = 0; i < g.cells(0); ++i)
-                {
-                    const int along = a == 0 ? i : a == 1 ? j : k;
-                    if (along == 0)   // the low boundary face takes the first interior face's value
-                        f[g.faceIndex(a, i, j, k)] = f[g.faceIndex(a, i + d[0], j + d[1], k + d[2])];
-                    if (along == na - 1)   // the high one the last interior face's
-                        f[g.faceIndex(a, i + d[0], j + d[1], k + d[2])] = f[g.faceIndex(a, i, j, k)];
-                }
-    }
+    cpm::extrapolateToBoundaryFaces(g, pressureFaceGradient_);
 }
 
 
