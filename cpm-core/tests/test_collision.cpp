@@ -42,6 +42,55 @@ TEST(FaceGradient, DifferencesNeighboursAndIsZeroOnWalls) {
   EXPECT_NEAR(grad.component[1][g.faceIndex(1, 1, 3, 4)], 0.0, 1e-12);
 }
 
+// cpmFoam's grad p at the particles (pressureGradientAtParticles face): a
+// linear p has its exact gradient at every particle, in the boundary cells
+// too (the inlet's layer, where the Gauss gradient of a zero-gradient patch
+// gives half the normal component), once the boundary faces are extrapolated.
+TEST(FaceGradient, ExtrapolatedBoundaryFacesGiveALinearFieldsGradientEverywhere) {
+  const Grid g = test::table3Grid();
+  const Vec3 slope(3.0, -2.0, -14000.0);   // Pa/m: about a fluidised bed's -dp/dz
+  std::vector<double> p(g.numCells());
+  for (std::size_t c = 0; c < g.numCells(); ++c) p[c] = 2200.0 + slope.dot(g.cellCentre(c));
+  FaceVectorField grad;
+  grad.resize(g);
+  faceGradient(g, p.data(), grad);
+  extrapolateToBoundaryFaces(g, grad);
+  const double* faces[3];
+  grad.pointers(faces);
+  std::mt19937_64 rng(4);
+  double worst = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 x = test::uniformPoint(rng, test::gridLo(g), test::gridHi(g));
+    worst = std::max(worst, (interpolateFaceVector(g, computeStencil(g, x.data()), faces) - slope).norm());
+  }
+  EXPECT_LT(worst, 1e-9 * slope.norm());
+}
+
+// Why the face gradient: p_k = P (-1)^k along z (an odd-even mode) has a
+// centred gradient (p_{k+1} - p_{k-1}) / 2h of zero at every interior
+// centre, so a particle force interpolated from it cannot see the mode; the
+// face differences, +-2P/h, reach the particles between centre and face.
+TEST(FaceGradient, SeesTheOddEvenModeThatTheCentredGradientMisses) {
+  const Grid g({0, 0, 0}, {0.01, 0.01, 0.1}, {1, 1, 10});
+  const double P = 50.0, h = 0.01;
+  std::vector<double> p(g.numCells());
+  for (int k = 0; k < 10; ++k) p[g.index(0, 0, k)] = k % 2 ? -P : P;
+  for (int k = 1; k < 9; ++k) EXPECT_EQ(p[g.index(0, 0, k + 1)] - p[g.index(0, 0, k - 1)], 0.0);
+  FaceVectorField grad;
+  grad.resize(g);
+  faceGradient(g, p.data(), grad);
+  const double* faces[3];
+  grad.pointers(faces);
+  for (int k = 1; k < 9; ++k) {   // a particle a quarter cell above centre k, towards face k+1/2
+    const Vec3 x(0.005, 0.005, (k + 0.75) * h);
+    const double expected = 0.75 * (p[g.index(0, 0, k + 1)] - p[g.index(0, 0, k)]) / h +
+                            0.25 * (p[g.index(0, 0, k)] - p[g.index(0, 0, k - 1)]) / h;
+    const double got = interpolateFaceVector(g, computeStencil(g, x.data()), faces)[2];
+    EXPECT_NEAR(got, expected, 1e-9 * P / h) << k;
+    EXPECT_NEAR(std::abs(got), P / h, 1e-9 * P / h) << k;   // half the face difference 2P/h
+  }
+}
+
 TEST(MinMod, ZeroForOppositeSignsElseSmallerMagnitude) {
   const Vec3 m = minMod(Vec3(1.0, -2.0, 3.0), Vec3(-1.0, -0.5, 5.0));
   EXPECT_EQ(m, Vec3(0.0, -0.5, 3.0));
