@@ -11,7 +11,7 @@ python3-matplotlib, for /usr/bin/python3).
   validate.py reference --case C --runs DIR [--parts dem dem-fine]
       reduce the complete DEM runs to validation/reference/<case>/<part>.json
       (with the DONE provenance and a particle snapshot plot).
-  validate.py metrics   --case C --part P --run DIR -o FILE.json [--window T0 T1]
+  validate.py metrics   --case C --part P --run DIR -o FILE.json [--window T0 T1] [--allow-incomplete]
       the metrics of one run folder.
   validate.py equivalence NEW.json OLD.json [--sigmas 2]
       two runs of the same model (a faster version against the slow one):
@@ -117,7 +117,7 @@ def window_of(case, part, args):
 def cmd_metrics(args):
     case = cases.get_case(args.case)
     window = window_of(case, args.part, args)
-    m, _ = run_metrics(args.run, args.part, case, window, case.blocks, case.snapshots)
+    m, _ = run_metrics(args.run, args.part, case, window, case.blocks, case.snapshots, args.allow_incomplete)
     write_json(args.output, m)
     print(f"validate.py: wrote {args.output}")
     return 0
@@ -365,6 +365,8 @@ def main(argv=None):
     m.add_argument("--run", required=True)
     m.add_argument("-o", "--output", required=True)
     m.add_argument("--window", type=float, nargs=2)
+    m.add_argument("--allow-incomplete", action="store_true",
+                   help="a run without DONE up to its last dump (the provenance says so)")
     e = sub.add_parser("equivalence", help="two metrics files of the same model: agree within error bars?")
     e.add_argument("new")
     e.add_argument("old")

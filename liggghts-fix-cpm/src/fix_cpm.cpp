@@ -241,7 +241,7 @@ void FixCPM::final_integrate()
   auto t = Clock::now();
   const cpm::ParticleArrays p = particleArrays();
   // Table 2 step 5 gives u': before the statistics with statistics_velocity
-  // full, after them with half (the default; docs/model.md section 5).
+  // full (the default; docs/model.md section 5), after them with half.
   stepper_->kickBeforeStatistics(p, particleForcing());
   stepper_->accumulate(p);          // section 4/5 (a): sums of the local atoms
   sumCellStatisticsOverRanks();     // cells cut by a processor boundary
