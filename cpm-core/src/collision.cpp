@@ -180,18 +180,20 @@ std::size_t viscousCellForces(const Grid& grid, const double* tau, const double*
   const bool adjacentWall = wall == WallFaceStress::AdjacentCell;
   const double cellVolume = grid.cellVolume();
   std::size_t cut = 0;
-  // tau_f(b, a) A on the a-face between cells lo and hi = lo + stride[a]
-  // (section 7b: linear between the centres), stick-limited if asked; both
-  // cells compute the same value, so the sum over cells cancels.
-  const auto faceForce = [&](std::size_t lo, std::size_t hi, int a, int b, bool count) {
+  // tau_f(b, a) on the a-face between cells lo and hi = lo + stride[a]
+  // (section 7b: linear between the centres), stick-limited if asked (as a
+  // force, A tau_f); both cells compute the same value, so the sum over
+  // cells cancels.
+  const auto faceStress = [&](std::size_t lo, std::size_t hi, int a, int b, bool count) {
     const int ba = 3 * b + a;
-    double value = area[a] * 0.5 * (tau[9 * lo + ba] + tau[9 * hi + ba]);
+    const double value = 0.5 * (tau[9 * lo + ba] + tau[9 * hi + ba]);
     if (!stick) return value;
     bool wasCut = false;
-    value = stickLimited(value, stick->bulkDensity[lo] * cellVolume, stick->bulkDensity[hi] * cellVolume,
-                         stick->solidsVelocity[3 * lo + b], stick->solidsVelocity[3 * hi + b], stick->dt, wasCut);
+    const double force =
+        stickLimited(area[a] * value, stick->bulkDensity[lo] * cellVolume, stick->bulkDensity[hi] * cellVolume,
+                     stick->solidsVelocity[3 * lo + b], stick->solidsVelocity[3 * hi + b], stick->dt, wasCut);
     if (count) cut += wasCut;
-    return value;
+    return wasCut ? force / area[a] : value;
   };
   std::size_t c = 0;
   for (int k = 0; k < n[2]; ++k)
@@ -204,10 +206,10 @@ std::size_t viscousCellForces(const Grid& grid, const double* tau, const double*
           for (int b = 0; b < 3; ++b) {
             // eq. 28: tau_f . S_f with S_f = +A e_a on the high face, -A e_a on the low face;
             // a wall face carries the cell's own stress (AdjacentCell) or none (Zero)
-            const double wallValue = adjacentWall ? area[a] * tau[9 * c + 3 * b + a] : 0.0;
-            const double high = highWall ? wallValue : faceForce(c, c + stride[a], a, b, true);
-            const double low = lowWall ? wallValue : faceForce(c - stride[a], c, a, b, false);
-            f[b] += high - low;
+            const double wallValue = adjacentWall ? tau[9 * c + 3 * b + a] : 0.0;
+            const double high = highWall ? wallValue : faceStress(c, c + stride[a], a, b, true);
+            const double low = lowWall ? wallValue : faceStress(c - stride[a], c, a, b, false);
+            f[b] += area[a] * (high - low);
           }
         }
         if (!(epsS[c] > 0.0)) f.setZero();   // no particles to carry it [choice]

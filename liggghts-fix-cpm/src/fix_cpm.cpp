@@ -241,7 +241,7 @@ void FixCPM::final_integrate()
   auto t = Clock::now();
   const cpm::ParticleArrays p = particleArrays();
   // Table 2 step 5 gives u': before the statistics with statistics_velocity
-  // full (the default; docs/model.md section 5), after them with half.
+  // full, after them with half (the default; docs/cpm-core.md choice 12).
   stepper_->kickBeforeStatistics(p, particleForcing());
   stepper_->accumulate(p);          // section 4/5 (a): sums of the local atoms
   sumCellStatisticsOverRanks();     // cells cut by a processor boundary

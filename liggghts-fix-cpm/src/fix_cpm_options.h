@@ -53,7 +53,7 @@ struct FixCpmOptions {
   bool viscousStickLimit = false;       // viscous_limit stick | none
   bool viscousWallAdjacent = true;      // viscous_wall adjacent (true) | zero (false)
   bool correctedPositionUpdate = true;  // position_update corrected | verlet
-  bool statisticsFromFullStep = true;   // statistics_velocity full (u' = v(t+dt)) | half (v(t+dt/2))
+  bool statisticsFromFullStep = false;  // statistics_velocity full (u' = v(t+dt)) | half (v(t+dt/2))
   std::string correction = "both";      // parts of section 7 applied: both | pressure | viscous | none
 
   std::array<WallOptions, NUM_WALL_FACES> walls{};

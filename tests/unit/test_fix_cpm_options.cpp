@@ -57,8 +57,8 @@ TEST(FixCpmOptions, DefaultsAreTable3) {
   EXPECT_DOUBLE_EQ(o.restitution, 0.97);
   EXPECT_EQ(o.limiter, "absolute");
   EXPECT_TRUE(o.correctedPositionUpdate);
-  EXPECT_TRUE(o.statisticsFromFullStep);   // docs/model.md section 5
-  // the viscous part's defaults from before the model issue (docs/cpm-core.md choice 12)
+  // the defaults from before the model issue (docs/cpm-core.md choice 12)
+  EXPECT_FALSE(o.statisticsFromFullStep);
   EXPECT_FALSE(o.viscousStickLimit);
   EXPECT_TRUE(o.viscousWallAdjacent);
   EXPECT_DOUBLE_EQ(o.viscousCap, 0.0025);
@@ -75,8 +75,8 @@ TEST(FixCpmOptions, ParsesEveryKeyword) {
       "cells 2 3 4 bounds 0 1 0 2 -1 3 stress hc eps_max 0.62 delta 1e-6 hc_pstar 20 hc_beta 3 "
       "ss_fr 0.1 ss_r 2.5 ss_s 4 ss_eps_min 0.45 ss_phi 30 restitution 0.9 limiter relative "
       "position_update verlet wall all 0.8 0.2 0.1 wall zlo 0.5 0.6 0.0 gas coupled vtk 100 out/cells "
-      "statistics_velocity half viscous_limit stick viscous_wall zero viscous_cap 0"));
-  EXPECT_FALSE(o.statisticsFromFullStep);
+      "statistics_velocity full viscous_limit stick viscous_wall zero viscous_cap 0"));
+  EXPECT_TRUE(o.statisticsFromFullStep);
   EXPECT_TRUE(o.viscousStickLimit);
   EXPECT_FALSE(o.viscousWallAdjacent);
   EXPECT_DOUBLE_EQ(o.viscousCap, 0.0);

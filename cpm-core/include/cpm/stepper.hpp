@@ -39,8 +39,8 @@ enum class PositionUpdate { Corrected, Verlet };
 // Section 5 [choice]: the velocities the cell statistics (U_s, grad u_s,
 // Theta) are taken from. FullStep: u' = v(t+dt), after the second half kick,
 // the velocities the collision update of section 7 corrects (the paper's
-// order, default). HalfStep: v(t+dt/2), before it (the default before the
-// model issue).
+// order). HalfStep: v(t+dt/2), before it (default: with FullStep the
+// coupled test beds carry 1-2% less of their weight on the gas).
 enum class StatisticsVelocity { FullStep, HalfStep };
 
 struct StepperOptions {
@@ -50,7 +50,7 @@ struct StepperOptions {
   StatisticsOptions statistics;
   CollisionOptions collision;
   PositionUpdate positionUpdate = PositionUpdate::Corrected;
-  StatisticsVelocity statisticsVelocity = StatisticsVelocity::FullStep;
+  StatisticsVelocity statisticsVelocity = StatisticsVelocity::HalfStep;   // docs/cpm-core.md choice 12
   WallSet walls{};                  // xlo xhi ylo yhi zlo zhi, Table 3 defaults
 };
 
