@@ -39,8 +39,9 @@ enum class PositionUpdate { Corrected, Verlet };
 // Section 5 [choice]: the velocities the cell statistics (U_s, grad u_s,
 // Theta) are taken from. FullStep: u' = v(t+dt), after the second half kick,
 // the velocities the collision update of section 7 corrects (the paper's
-// order). HalfStep: v(t+dt/2), before it (default: with FullStep the
-// coupled test beds carry 1-2% less of their weight on the gas).
+// order). HalfStep: v(t+dt/2), before it (default: with FullStep two
+// coupled test beds' pressure drops left their tolerance; docs/cpm-core.md
+// choice 12).
 enum class StatisticsVelocity { FullStep, HalfStep };
 
 struct StepperOptions {
