@@ -4,7 +4,7 @@
   plot.py WORKDIR [--out FILE.png]
 
 Left: the pour and settling (log.settle, dt = 1e-4). Right: each rest run
-(log.LIMITER_DT) from the settled state on, with the 1e-3 m/s bound of
+(log.LIMITER_DT[_OPTIONS]) from the settled state on, with the 1e-3 m/s bound of
 issue 4. Needs numpy and matplotlib (Debian: python3-numpy
 python3-matplotlib, for /usr/bin/python3).
 """
@@ -38,12 +38,12 @@ def main():
     settle.set_xlabel("t [s]")
     settle.set_ylabel("mean particle speed [m/s]")
     for path in sorted(glob.glob(os.path.join(args.work, "log.*_*"))):
-        limiter, dt = os.path.basename(path)[len("log."):].rsplit("_", 1)
+        limiter, dt, *options = os.path.basename(path)[len("log."):].split("_")   # LIMITER_DT[_OPTIONS]
         rows = thermo_rows(path)
         step0 = rows[0]["Step"]
         t0 = step0 * SETTLE_DT
         rest.semilogy([t0 + (r["Step"] - step0) * float(dt) for r in rows[1:]], [r["vmean"] for r in rows[1:]],
-                      lw=0.8, label=f"{limiter}, dt = {dt}")
+                      lw=0.8, label=f"{limiter}, dt = {dt}" + "".join(f", {o}" for o in options))
     rest.set_title("settled bed, per limiter and time step")
     rest.set_xlabel("t [s]")
     rest.legend(fontsize=7, ncol=2)

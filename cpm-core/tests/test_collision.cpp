@@ -453,6 +453,30 @@ TEST(Limiter, AbsoluteInjectsEnergyProjectedAndApproachDoNot) {
   }
 }
 
+// A particle at the flank of a pile, just kicked down by gravity (u = -g dt
+// e_z, relative velocity along -e_z too, as with statistics_velocity half),
+// under a solids-pressure gradient that points down and into the pile. A
+// frictionless granular pile must spread: the push away from the pressure
+// has a sideways part. The paper's componentwise MinMod against a limit
+// along du_rel has no sideways component to give, so the pile can stand
+// (bench/column-collapse.sh: an HC column keeps its height); approach gives
+// the flank a sideways velocity, with |u| still not growing (test above).
+TEST(Limiter, OnlyApproachTransmitsSidewaysPressureToAFallingParticle) {
+  const double e = 0.97, gdt = 9.81 * 2e-4;
+  const Vec3 u(0.0, 0.0, -gdt), rel(0.0, 0.0, -0.5 * gdt);
+  const Vec3 gradP(-1.0, 0.0, -1.0);   // pressure grows into the pile (-x) and down
+  const Vec3 duI = -100.0 * gdt * gradP, gradEps = gradP;
+  for (LimiterVariant variant : {LimiterVariant::Absolute, LimiterVariant::Projected}) {
+    const LimitedCorrection c = limitPressureCorrection(duI, u, rel, gradEps, e, variant);
+    EXPECT_EQ(c.velocityChange[0], 0.0) << int(variant);
+    EXPECT_NEAR(c.velocityChange[2], (1.0 + e) * gdt, 1e-15) << int(variant);   // only bounces back up
+  }
+  const LimitedCorrection a = limitPressureCorrection(duI, u, rel, gradEps, e, LimiterVariant::Approach);
+  // along -grad p / |grad p| = (1, 0, 1)/sqrt 2, length (1+e) times the approach speed gdt / sqrt 2
+  EXPECT_NEAR(a.velocityChange[0], 0.5 * (1.0 + e) * gdt, 1e-15);
+  EXPECT_NEAR(a.velocityChange[2], 0.5 * (1.0 + e) * gdt, 1e-15);
+}
+
 TEST(Limiter, OpenFoamMinModInjectsMoreThanTvd) {
   // Opposite-sign components pass through OpenFOAM's minMod.
   const Vec3 u(0.0, 0.0, -1.0), rel(0.0, -0.2, -0.1), gradEps(0.0, 0.0, -1.0), duI(0.0, -3.0, 4.0);
