@@ -48,6 +48,34 @@ def cell_solids_fraction(frame, box, cells):
     return out.reshape(cells) / np.prod(h)
 
 
+def count_dispersion(frames, box, cells, dense_count=30.0):
+    """The dispersion index var(N) / mean(N) of the particle counts N of
+    dense cells (home cell of the centre), each against the mean of its 8
+    neighbours in the same depth layer (x), so that the bed's large-scale
+    structure drops out: for independent counts, N minus that mean has the
+    variance var(N) (1 + 1/8). A cell is dense when its 8 neighbours average
+    more than dense_count. Independent random places give 1; a lattice 0.
+    Returns (dense cell-frames, mean count, index); index is nan for fewer
+    than 10 dense cell-frames."""
+    cells = np.asarray(cells)
+    h = np.array(box.hi, float) / cells
+    diffs, means = [], []
+    for fr in frames:
+        home = np.clip(np.floor(fr.position / h).astype(int), 0, cells - 1)
+        n = np.zeros(cells)
+        np.add.at(n, (home[:, 0], home[:, 1], home[:, 2]), fr.weight)
+        for j in range(1, cells[1] - 1):
+            for k in range(1, cells[2] - 1):
+                others = (n[:, j - 1:j + 2, k - 1:k + 2].sum(axis=(1, 2)) - n[:, j, k]) / 8.0
+                dense = others > dense_count
+                diffs.extend(n[dense, j, k] - others[dense])
+                means.extend(others[dense])
+    diffs, means = np.array(diffs), np.array(means)
+    if len(diffs) < 10:
+        return len(diffs), float("nan"), float("nan")
+    return len(diffs), means.mean(), diffs.var() / (1.0 + 1.0 / 8.0) / means.mean()
+
+
 def slab_solids_fraction(frame, box, dz):
     """Laterally averaged eps_s in horizontal slabs of thickness dz, with each
     sphere's exact volume between the slab planes (no binning of centres)."""

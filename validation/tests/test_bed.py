@@ -151,5 +151,25 @@ class Bubbles(unittest.TestCase):
         self.assertEqual(bubbles.darton_diameter(0.0, 0.625), 0.0)
 
 
+class CountDispersion(unittest.TestCase):
+    """Random places give a dispersion index of 1, a lattice 0."""
+
+    def test_random_places_give_one_and_a_lattice_zero(self):
+        rng = np.random.default_rng(3)
+        frames = [uniform_bed(36000, 0.2, rng) for _ in range(4)]   # ~40 per cell below 0.2 m
+        cells, mean, index = bed.count_dispersion(frames, BOX, (3, 15, 45))
+        self.assertGreater(cells, 1000)
+        self.assertAlmostEqual(mean, 36000 / (3 * 15 * 20), delta=3.0)
+        self.assertAlmostEqual(index, 1.0, delta=0.1)
+        # 2 x 3 x 3 centres per 5 x 10 x 10 mm cell, off the cell faces: every count is 18
+        g = np.stack(np.meshgrid((np.arange(6) + 0.5) * 0.0025, (np.arange(45) + 0.5) * 0.01 / 3,
+                                 (np.arange(60) + 0.5) * 0.01 / 3, indexing="ij"), axis=-1).reshape(-1, 3)
+        lattice = Frame(0.0, g, np.zeros_like(g), np.full(len(g), R), np.ones(len(g)))
+        cells, mean, index = bed.count_dispersion([lattice], BOX, (3, 15, 45), dense_count=17.0)   # not the top layer
+        self.assertGreater(cells, 100)
+        self.assertEqual(mean, 18.0)
+        self.assertEqual(index, 0.0)
+
+
 if __name__ == "__main__":
     unittest.main()
