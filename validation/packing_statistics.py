@@ -13,13 +13,15 @@ For each run: the dispersion index var(N)/mean(N) of the particle counts N
 of dense cells (home cell of the centre), each taken against the mean of
 its 8 neighbours in the same depth layer (so that the bed's large-scale
 structure drops out; the variance of N - mean of 8 independent counts is
-var (1 + 1/8)); a dense cell is one whose 3 x 3 neighbourhood averages
-more than 30 particles (eps_s > 0.5). Particles placed independently at
+var (1 + 1/8)); a dense cell is one whose 8 neighbours average more than 30
+particles (eps_s > 0.5). Particles placed independently at
 random give 1; hard spheres, whose volume keeps them apart, far less.
 
 --random: the largest cell eps_s over the cells and frames (the metric
 `eps_s_max` of validate.py) that independent random places give for a
-bed of uniform mean eps_s, 0.2 m deep, over as many frames as a 2-5 s window.
+bed of uniform mean eps_s, 0.2 m deep, over as many frames as a 2-5 s window
+(the centres fill the whole depth, so that each depth layer's mapped mean
+is eps_s).
 Needs numpy (Debian's python3-numpy).
 """
 import argparse
@@ -35,18 +37,24 @@ from cfdcpm_validation import bed, readers  # noqa: E402
 BOX = bed.Box((0.015, 0.15, 0.45))
 CELLS = np.array((3, 15, 45))
 def random_max(eps, frames, seed=1):
+    """Largest mapped cell eps_s of independent uniform places, over frames.
+    The centres fill the whole depth, walls included: with the walls' fold
+    the mapped mean is then eps in every depth layer (centres kept r off the
+    front and back walls would raise the middle layer to about 1.2 eps)."""
     rng = np.random.default_rng(seed)
     r = 0.00125
     depth = 0.2
     n = int(eps * BOX.hi[0] * BOX.hi[1] * depth / (4.0 / 3.0 * np.pi * r ** 3))
     top = int(depth / (BOX.hi[2] / CELLS[2])) - 1   # leave the bed's top layer out
-    largest = 0.0
+    largest, means = 0.0, []
     for _ in range(frames):
-        pos = np.stack([rng.uniform(r, BOX.hi[0] - r, n), rng.uniform(r, BOX.hi[1] - r, n),
-                        rng.uniform(r, depth, n)], axis=1)
+        pos = np.stack([rng.uniform(0.0, BOX.hi[0], n), rng.uniform(0.0, BOX.hi[1], n),
+                        rng.uniform(0.0, depth, n)], axis=1)
         fr = readers.Frame(0.0, pos, np.zeros_like(pos), np.full(n, r), np.ones(n))
-        largest = max(largest, bed.cell_solids_fraction(fr, BOX, CELLS)[:, :, 1:top].max())
-    return n, largest
+        cells = bed.cell_solids_fraction(fr, BOX, CELLS)[:, :, 1:top]
+        largest = max(largest, cells.max())
+        means.append(cells.mean(axis=(1, 2)))
+    return n, largest, np.mean(means, axis=0)
 
 
 def main():
@@ -60,9 +68,10 @@ def main():
     ap.add_argument("--frames", type=int, default=61)
     args = ap.parse_args()
     if args.random:
-        n, largest = random_max(args.eps, args.frames)
+        n, largest, layers = random_max(args.eps, args.frames)
         print(f"random places, mean eps_s {args.eps}, {n} particles, {args.frames} frames: "
-              f"largest cell eps_s {largest:.3f}")
+              f"largest cell eps_s {largest:.3f} (mean of the depth layers "
+              + ", ".join(f"{m:.3f}" for m in layers) + ")")
     if not args.runs and not args.random:
         ap.error("give RUN folders or --random")
     for run in args.runs:

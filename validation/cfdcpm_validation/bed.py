@@ -55,6 +55,8 @@ def count_dispersion(frames, box, cells, dense_count=30.0):
     structure drops out: for independent counts, N minus that mean has the
     variance var(N) (1 + 1/8). A cell is dense when its 8 neighbours average
     more than dense_count. Independent random places give 1; a lattice 0.
+    Counts are of particles (weights), so for MP-PIC parcels of weight w the
+    index of random parcels is w, not 1.
     Returns (dense cell-frames, mean count, index); index is nan for fewer
     than 10 dense cell-frames."""
     cells = np.asarray(cells)
