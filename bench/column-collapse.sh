@@ -29,7 +29,7 @@ work=$root/out/bench-column-collapse
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 input=$root/bench/column-collapse/in.column
 # name | mode | extra fix cpm keywords (appended to the input's fix cpm line)
-rows=("cpm|cpm|")
+rows=("cpm-ss|cpm|")   # fix cpm's default stress is ss
 [ "$dem" = no ] || rows=("dem|dem|" "${rows[@]}")
 if [ "$models" = yes ]; then
   rows+=("cpm-hc|cpm|stress hc"

@@ -78,6 +78,16 @@ add_test(NAME liggghts_fix_cpm_mpi_statistics
 set_tests_properties(liggghts_fix_cpm_mpi_cell_sums liggghts_fix_cpm_mpi_statistics PROPERTIES
   LABELS integration PROCESSORS 2 TIMEOUT 300)
 
+# A dry run continued from LIGGGHTS' restart file is the run that never
+# stopped, bit for bit, through the floor impact (issue 12, point 1; with
+# LIGGGHTS' atom sort off, docs/fix_cpm.md "Restart").
+add_test(NAME liggghts_fix_cpm_restart_bit_identical
+  COMMAND bash -c "rm -rf '${TEST_WORK}/restart' && mkdir -p '${TEST_WORK}/restart' && cd '${TEST_WORK}/restart' \
+                   && for part in whole first second; do '${LIGGGHTS_EXE}' -in '${INPUTS}/in.restart' -var part $part \
+                        -echo none -log log.$part > screen.$part 2>&1 || { tail -n 30 screen.$part; exit 1; }; done \
+                   && test -s whole.dump && cmp whole.dump second.dump && echo 'restart: bit-identical'")
+set_tests_properties(liggghts_fix_cpm_restart_bit_identical PROPERTIES LABELS integration TIMEOUT 300)
+
 # Free fall of a dilute cloud: no spurious force where SS has none.
 function(cpm_run_test name)
   cmake_parse_arguments(T "" "INPUT" "VARS;CHECK" ${ARGN})
@@ -93,14 +103,6 @@ function(cpm_run_test name)
                      || { tail -n 30 screen.txt; exit 1; }; ${T_CHECK}")
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 600)
 endfunction()
-# A dry run continued from LIGGGHTS' restart file is the run that never
-# stopped, bit for bit, through the floor impact (issue 12, point 1).
-add_test(NAME liggghts_fix_cpm_restart_bit_identical
-  COMMAND bash -c "rm -rf '${TEST_WORK}/restart' && mkdir -p '${TEST_WORK}/restart' && cd '${TEST_WORK}/restart' \
-                   && for part in whole first second; do '${LIGGGHTS_EXE}' -in '${INPUTS}/in.restart' -var part $part \
-                        -echo none -log log.$part > screen.$part 2>&1 || { tail -n 30 screen.$part; exit 1; }; done \
-                   && test -s whole.dump && cmp whole.dump second.dump && echo 'restart: bit-identical'")
-set_tests_properties(liggghts_fix_cpm_restart_bit_identical PROPERTIES LABELS integration TIMEOUT 300)
 cpm_run_test(liggghts_fix_cpm_freefall_ss INPUT ${INPUTS}/in.freefall VARS stress=ss
   CHECK "${CHECK_CPM} freefall log.liggghts --dt 0.0002 --g -9.81 --rtol 1e-9")
 # HC has a pressure at every eps_s and its correction is not momentum

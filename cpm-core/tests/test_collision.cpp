@@ -459,7 +459,7 @@ TEST(Limiter, AbsoluteInjectsEnergyProjectedAndApproachDoNot) {
 // frictionless granular pile must spread: the push away from the pressure
 // has a sideways part. The paper's componentwise MinMod against a limit
 // along du_rel has no sideways component to give, so the pile can stand
-// (bench/column-collapse.sh: an HC column keeps its height); approach gives
+// (bench/column-collapse.sh: an HC column keeps its width); approach gives
 // the flank a sideways velocity, with |u| still not growing (test above).
 TEST(Limiter, OnlyApproachTransmitsSidewaysPressureToAFallingParticle) {
   const double e = 0.97, gdt = 9.81 * 2e-4;
@@ -471,6 +471,8 @@ TEST(Limiter, OnlyApproachTransmitsSidewaysPressureToAFallingParticle) {
     EXPECT_EQ(c.velocityChange[0], 0.0) << int(variant);
     EXPECT_NEAR(c.velocityChange[2], (1.0 + e) * gdt, 1e-15) << int(variant);   // only bounces back up
   }
+  const LimitedCorrection relative = limitPressureCorrection(duI, u, rel, gradEps, e, LimiterVariant::Relative);
+  EXPECT_EQ(relative.velocityChange[0], 0.0);   // -(1+e) du_rel has no sideways part either
   const LimitedCorrection a = limitPressureCorrection(duI, u, rel, gradEps, e, LimiterVariant::Approach);
   // along -grad p / |grad p| = (1, 0, 1)/sqrt 2, length (1+e) times the approach speed gdt / sqrt 2
   EXPECT_NEAR(a.velocityChange[0], 0.5 * (1.0 + e) * gdt, 1e-15);
