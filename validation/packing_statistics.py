@@ -33,6 +33,7 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
 from cfdcpm_validation import bed, readers  # noqa: E402
+from validate import particle_mode  # noqa: E402   (the run's particleMode, as validate.py reads it)
 
 BOX = bed.Box((0.015, 0.15, 0.45))
 CELLS = np.array((3, 15, 45))
@@ -62,7 +63,6 @@ def main():
     ap.add_argument("runs", nargs="*")
     ap.add_argument("--window", nargs=2, type=float, default=(2.0, 5.0), metavar=("T0", "T1"))
     ap.add_argument("--every", type=int, default=2, help="every K-th dump (default 2)")
-    ap.add_argument("--dt", type=float, default=2e-4, help="the particle time step of the dumps' step numbers")
     ap.add_argument("--random", action="store_true")
     ap.add_argument("--eps", type=float, default=0.6)
     ap.add_argument("--frames", type=int, default=61)
@@ -76,7 +76,9 @@ def main():
         ap.error("give RUN folders or --random")
     for run in args.runs:
         try:
-            frames = readers.read_liggghts_frames(os.path.join(run, "CFD", "post"), args.dt, *args.window,
+            mode = particle_mode(os.path.join(run, "CFD", "constant", "couplingProperties"))
+            dt = readers.liggghts_timestep(os.path.join(run, "DEM", f"in.liggghts_{mode}"))
+            frames = readers.read_liggghts_frames(os.path.join(run, "CFD", "post"), dt, *args.window,
                                                   every=args.every)
         except readers.ValidationInputError as e:
             sys.exit(f"packing_statistics.py: {e}")
