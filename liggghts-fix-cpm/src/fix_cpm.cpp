@@ -64,6 +64,7 @@ FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg)
   size_vector = NUM_OUTPUTS;
   global_freq = 1;
   extvector = 0;
+  restart_global = 1;   // the safeguard totals continue across restart files
   resolveGridBounds();
   useCellSizeForAtomSorting();
 }
@@ -101,6 +102,29 @@ void FixCPM::printSafeguards() const
            100.0 * safeguards_.limitedFaces / faceSteps, safeguards_.cappedCells);
   if (screen) fputs(msg, screen);
   if (logfile) fputs(msg, logfile);
+}
+
+// The one state fix cpm keeps between steps: the safeguard totals
+// (docs/fix_cpm.md, "Restart"). The cell fields are recomputed from the
+// particles in setup(), so they need no restart data.
+void FixCPM::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[] = {double(safeguards_.steps), safeguards_.particleSteps, safeguards_.limitedCorrections,
+                         safeguards_.limitedFaces, safeguards_.cappedCells};
+  const int size = int(sizeof list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof list, 1, fp);
+}
+
+void FixCPM::restart(char *buf)
+{
+  const double *list = reinterpret_cast<const double *>(buf);
+  safeguards_.steps = long(list[0]);
+  safeguards_.particleSteps = list[1];
+  safeguards_.limitedCorrections = list[2];
+  safeguards_.limitedFaces = list[3];
+  safeguards_.cappedCells = list[4];
 }
 
 void FixCPM::resolveGridBounds()

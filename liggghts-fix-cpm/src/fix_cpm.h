@@ -40,6 +40,8 @@ class FixCPM : public Fix {
   void final_integrate();
   void post_run();
   void reset_dt();
+  void write_restart(FILE *);
+  void restart(char *);
   double compute_vector(int);
   double memory_usage();
 

@@ -8,6 +8,10 @@
     fluid step): the LIGGGHTS script named in constant/couplingProperties
     decides. See docs/cpmFoam.md.
 
+    At every write time the particles' restart goes next to the gas fields;
+    a run whose start time is a written time resumes from that pair
+    (docs/cpmFoam.md, "Restart").
+
     Usage (in the case's CFD/ folder):  cpmFoam [-parallel]
 \*---------------------------------------------------------------------------*/
 
@@ -15,12 +19,14 @@
 #include "pisoControl.H"
 #include "constrainHbyA.H"
 #include "OFstream.H"
+#include "sigStopAtWriteNow.H"
 
 #include <chrono>
 
 #include "cpmMpiSession.H"
 #include "cpmParticleCloud.H"
 #include "patchPressure.H"
+#include "cpmRestart.H"
 
 int main(int argc, char *argv[])
 {
@@ -49,6 +55,17 @@ int main(int argc, char *argv[])
         const bool modelA = cloud.modelType() == cpmParticleCloud::ModelType::A;
 
         cloud.initialise(voidfraction, Us, Ksl, KslUs);
+        if (!sigStopAtWriteNow::active())
+        {
+            Info<< "cpmFoam: no stopAtWriteNowSignal in system/controlDict's OptimisationSwitches: a batch"
+                << " system's SIGTERM stops the run without a restart pair (docs/cpmFoam.md, \"Restart\")" << endl;
+        }
+        if (runTime.writeFormat() == IOstream::ASCII && IOstream::defaultPrecision() < 17)
+        {
+            Info<< "cpmFoam: writeFormat ascii with writePrecision " << IOstream::defaultPrecision()
+                << ": a run resumed from these time folders starts from rounded gas fields"
+                << " (binary, or writePrecision 17, resumes exactly)" << endl;
+        }
         voidfraction.oldTime();   // ddt(eps_f) starts from the initial particles
 
         // Pressure drop between two patches, for fluidisation checks
@@ -64,10 +81,21 @@ int main(int argc, char *argv[])
         {
             const fileName dir(runTime.rootPath()/runTime.globalCaseName()/"postProcessing");
             mkDir(dir);
-            dpFile.reset(new OFstream(dir/"pressureDrop.dat"));
-            dpFile() << "# time  p(" << dpPatches[0] << ") - p(" << dpPatches[1]
-                     << ") [Pa], area averages extrapolated to the faces; the same from the"
-                     << " patch values that grad p sees [Pa]; particles" << nl;
+            const fileName table(dir/"pressureDrop.dat");
+            if (cloud.resuming() && isFile(table))
+            {
+                // the rows up to the restart time stay, the resumed run writes the rest
+                cpmRestart::keepRowsUpTo(table, runTime.value(), 0.5*runTime.deltaTValue());
+                dpFile.reset(new OFstream(table, IOstream::ASCII, IOstream::currentVersion,
+                                          IOstream::UNCOMPRESSED, true));
+            }
+            else
+            {
+                dpFile.reset(new OFstream(table));
+                dpFile() << "# time  p(" << dpPatches[0] << ") - p(" << dpPatches[1]
+                         << ") [Pa], area averages extrapolated to the faces; the same from the"
+                         << " patch values that grad p sees [Pa]; particles" << nl;
+            }
         }
 
         // Patches whose cells' grad p takes the extrapolated face value of p
@@ -140,6 +168,7 @@ int main(int argc, char *argv[])
 
             cloud.log(runTime);
             runTime.write();
+            if (runTime.writeTime()) cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
             runTime.printExecutionTime(Info);
         }
         cloud.log(runTime, true);   // the final numbers, whatever the interval

@@ -10,8 +10,9 @@ namespace Foam
 Foam::autoPtr<Foam::dataExchangeModel> Foam::dataExchangeModel::New
 (
     const dictionary& couplingDict,
-    const fileName& casePath
+    const fileName& casePath,
+    const fileName& restartFile
 )
 {
-    return selectModelConstructor<dataExchangeModel>(couplingDict, "dataExchangeModel", "liggghtsInProcess")(couplingDict, casePath);
+    return selectModelConstructor<dataExchangeModel>(couplingDict, "dataExchangeModel", "liggghtsInProcess")(couplingDict, casePath, restartFile);
 }

@@ -8,6 +8,11 @@
             liggghtsScript  "../DEM/my_script";   // optional: overrides particleMode's
         }
 
+    Restart (docs/cpmFoam.md, "Restart"): writeRestart() writes LIGGGHTS'
+    own restart file at a coupled write time; a model constructed with that
+    file as restartFile resumes from it (the script reads it with
+    read_restart when cpm_resume is 1).
+
     In from LIGGGHTS: each rank's own atoms (positions, velocities, radii),
     viewed in place -- no gathering of all particles on every rank.
     Out to LIGGGHTS: the per-atom drag coefficient Ksl, fluid velocity uf and
@@ -24,6 +29,7 @@
 #include "cpm/views.hpp"
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,11 +56,15 @@ public:
     declareRunTimeSelectionTable
     (
         autoPtr, dataExchangeModel, dictionary,
-        (const dictionary& couplingDict, const fileName& casePath),
-        (couplingDict, casePath)
+        (const dictionary& couplingDict, const fileName& casePath, const fileName& restartFile),
+        (couplingDict, casePath, restartFile)
     );
 
-    static autoPtr<dataExchangeModel> New(const dictionary& couplingDict, const fileName& casePath);
+    //- restartFile: the particle restart to resume from (empty: a new run)
+    static autoPtr<dataExchangeModel> New
+    (
+        const dictionary& couplingDict, const fileName& casePath, const fileName& restartFile = fileName()
+    );
 
     virtual ~dataExchangeModel() = default;
 
@@ -63,6 +73,16 @@ public:
 
     //- Advances the particles by nSteps of their time step
     virtual void run(label nSteps) = 0;
+
+    //- The particle code's step counter
+    virtual std::int64_t particleStep() const = 0;
+
+    //- Writes the particles' state to file, complete when this returns
+    //  (written under another name and renamed). Every rank calls it. The
+    //  next run() starts as a new particle run (atoms migrated to their
+    //  ranks and sorted, neighbour lists built), as a run resumed from the
+    //  file starts, so that both continue alike.
+    virtual void writeRestart(const fileName& file) = 0;
 
     //- At the end of the coupled run (the particle code's final output)
     virtual void finish() {}

@@ -32,7 +32,14 @@ Foam::cpmParticleCloud::cpmParticleCloud
     drag_(dragModel::New(couplingDict)),
     voidFraction_(voidFractionModel::New(couplingDict, grid_.grid())),
     locate_(locateModel::New(couplingDict, mesh, grid_)),
-    exchange_(dataExchangeModel::New(couplingDict, mesh.time().rootPath()/mesh.time().globalCaseName())),
+    restart_(mesh.time(), couplingDict),
+    exchange_
+    (
+        dataExchangeModel::New
+        (
+            couplingDict, mesh.time().rootPath()/mesh.time().globalCaseName(), restart_.particleFile(mesh.time())
+        )
+    ),
     particleSteps_(1),
     initialParticles_(0),
     lostParticles_(0),
@@ -81,6 +88,23 @@ Foam::cpmParticleCloud::cpmParticleCloud
     }
     checkCpmGridIsMesh();
     initialParticles_ = exchange_->totalParticles();
+    if (restart_.resuming())
+    {
+        const fileName file(restart_.particleFile(mesh.time()));
+        if (exchange_->particleStep() != restart_.particleStep() || initialParticles_ != restart_.particles())
+        {
+            FatalErrorInFunction
+                << "resuming at t = " << mesh.time().timeName() << " s: the particle script holds "
+                << initialParticles_ << " particles at step " << exchange_->particleStep() << ", the restart pair "
+                << restart_.particles() << " at step " << restart_.particleStep() << ". The script must read "
+                << file << " with 'read_restart ${cpm_restart_file}' when cpm_resume is 1, instead of"
+                << " creating its particles (docs/cpmFoam.md, \"Restart\")" << exit(FatalError);
+        }
+        initialParticles_ = restart_.initialParticles();
+        lostParticles_ = initialParticles_ - restart_.particles();
+        Info<< "cpmParticleCloud: resuming at t = " << mesh.time().timeName() << " s, particle step "
+            << restart_.particleStep() << ", from " << file.c_str() << " (" << lostParticles_ << " lost before)" << endl;
+    }
     Info<< "cpmParticleCloud: modelType " << type << ", " << initialParticles_ << " particles, grid "
         << grid_.grid().cells(0) << " x " << grid_.grid().cells(1) << " x " << grid_.grid().cells(2)
         << ", " << particleSteps_ << " particle step(s) of " << dtParticle << " s per fluid step" << endl;
@@ -278,10 +302,23 @@ void Foam::cpmParticleCloud::initialise
 )
 {
     mapToGrid(voidfraction, Us, Ksl, KslUs);
-    Ksl = dimensionedScalar(Ksl.dimensions(), Zero);   // no drag known before the first exchange
-    KslUs = dimensionedVector(KslUs.dimensions(), Zero);
+    if (!restart_.resuming())
+    {
+        Ksl = dimensionedScalar(Ksl.dimensions(), Zero);   // no drag known before the first exchange
+        KslUs = dimensionedVector(KslUs.dimensions(), Zero);
+    }
     partsAtStart_ = exchange_->particleStepParts();
     wallStart_ = std::chrono::steady_clock::now();
+}
+
+
+void Foam::cpmParticleCloud::writeRestart
+(
+    volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
+)
+{
+    restart_.write(mesh_.time(), exchange_(), initialParticles_);
+    mapToGrid(voidfraction, Us, Ksl, KslUs);
 }
 
 

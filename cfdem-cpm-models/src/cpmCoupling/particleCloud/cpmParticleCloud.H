@@ -23,6 +23,7 @@
 #include "voidFractionModel.H"
 #include "locateModel.H"
 #include "dataExchangeModel.H"
+#include "cpmRestart.H"
 #include "cpm/collision.hpp"   // cpm::FaceVectorField
 
 #include <chrono>
@@ -46,6 +47,7 @@ private:
     autoPtr<dragModel> drag_;
     autoPtr<voidFractionModel> voidFraction_;
     autoPtr<locateModel> locate_;
+    cpmRestart restart_;                // before exchange_: it names the file to resume from
     autoPtr<dataExchangeModel> exchange_;
     label particleSteps_;   // particle steps per coupling step
 
@@ -89,8 +91,18 @@ public:
     dataExchangeModel& exchange() { return exchange_(); }
     double totalParticles() const { return exchange_->totalParticles(); }
 
-    //- Maps the particles as they are (before the first step)
+    //- A run resumed from a restart pair (docs/cpmFoam.md, "Restart")
+    bool resuming() const { return restart_.resuming(); }
+
+    //- Maps the particles as they are (before the first step). A new run
+    //  has no drag yet; a resumed one has its particles' last drag
+    //  coefficients, as the run that wrote the pair had
     void initialise(volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs);
+
+    //- At a write time, after runTime.write(): the particles' restart and
+    //  the pair's marker; then the particles mapped again, as the resumed
+    //  run maps them (their ranks and order after the restart write)
+    void writeRestart(volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs);
 
     //- One coupling step (see above). U interstitial, grad p kinematic
     //  (of the p the solver has just corrected)

@@ -11,12 +11,21 @@
     about as much as the step's walls, kicks and cell fields together
     (docs/cpmFoam.md, "One coupling step"). Dumps and thermo output come at the steps the
     script asks for.
+
+    Restart (docs/cpmFoam.md, "Restart"): writeRestart() ends the open-ended
+    run and writes LIGGGHTS' restart file; the next run() is a first run
+    again, with LIGGGHTS' full set-up. A resumed model runs the script with
+    cpm_resume = 1 and cpm_restart_file set, appends to log.liggghts, and
+    its first run() is the same kind of first run. Both print no thermo row
+    the log already has.
 \*---------------------------------------------------------------------------*/
 #include "dataExchangeModel.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OSspecific.H"
+#include "Pstream.H"
 
 #include <mpi.h>
+#include <cstdio>
 #include <string>
 
 #include "lammps.h"
@@ -38,6 +47,33 @@ class liggghtsInProcess : public dataExchangeModel
 {
     LAMMPS_NS::LAMMPS* lmp_;
     bool firstRun_;
+    bool started_ = false;        // a first run has happened
+    bool quietSetup_ = false;     // the next first run prints no set-up rows (resume, after a restart write)
+    bool printHeader_ = true;     // ... and a thermo header before its rows (not after a restart write)
+
+    //- Calls what() with LIGGGHTS' screen and log muted
+    template<class What>
+    void quietly(const What& what)
+    {
+        FILE* const screen = lmp_->screen;
+        FILE* const logfile = lmp_->logfile;
+        lmp_->screen = nullptr;
+        lmp_->logfile = nullptr;
+        what();
+        lmp_->screen = screen;
+        lmp_->logfile = logfile;
+    }
+
+    //- The thermo row of this step, unless the log has it
+    void thermoRow()
+    {
+        LAMMPS_NS::Output* output = lmp_->output;
+        const LAMMPS_NS::bigint step = lmp_->update->ntimestep;
+        if (output->last_thermo == step) return;
+        lmp_->modify->clearstep_compute();   // as Output::write around thermo
+        output->thermo->compute(1);
+        output->last_thermo = step;
+    }
 
     //- Length of the open-ended run after the first (1e12 steps)
     static constexpr LAMMPS_NS::bigint openEndedSteps = 1000000000000LL;
@@ -59,7 +95,7 @@ class liggghtsInProcess : public dataExchangeModel
 public:
     TypeName("liggghtsInProcess");
 
-    liggghtsInProcess(const dictionary& couplingDict, const fileName& casePath)
+    liggghtsInProcess(const dictionary& couplingDict, const fileName& casePath, const fileName& restartFile)
     :
         lmp_(nullptr),
         firstRun_(true)
@@ -81,10 +117,26 @@ public:
             FatalIOErrorInFunction(props)
                 << "LIGGGHTS input script " << script << " not found" << exit(FatalIOError);
         }
-        const char* args[] = {"liggghts", "-log", "log.liggghts", "-echo", "none", "-screen", "none"};
+        // A resumed run appends to the log and tells the script, through two
+        // index variables, to read_restart instead of creating its particles.
+        const bool resume = !restartFile.empty();
+        const std::string resumeFlag(resume ? "1" : "0");
+        const std::string restartPath(resume ? restartFile : fileName("none"));
+        const char* args[] =
+        {
+            "liggghts", "-log", resume ? "none" : "log.liggghts", "-echo", "none", "-screen", "none",
+            "-var", "cpm_resume", resumeFlag.c_str(), "-var", "cpm_restart_file", restartPath.c_str()
+        };
         int argc = sizeof(args)/sizeof(args[0]);
         lmp_ = new LAMMPS_NS::LAMMPS(argc, const_cast<char**>(args), MPI_COMM_WORLD);
-        Info<< "LIGGGHTS in-process: running " << script << " (log: log.liggghts)" << endl;
+        if (resume)
+        {
+            lmp_->input->one("log log.liggghts append");
+            quietSetup_ = true;
+        }
+        Info<< "LIGGGHTS in-process: running " << script.c_str();
+        if (resume) Info<< " to resume from " << restartFile.c_str();
+        Info<< " (log: log.liggghts)" << endl;
         lmp_->input->file(script.c_str());
     }
 
@@ -97,18 +149,43 @@ public:
     //  ends here (whichflag back to 0, as after any run)
     void finish() override
     {
-        if (firstRun_) return;
-        LAMMPS_NS::Output* output = lmp_->output;
-        const LAMMPS_NS::bigint step = lmp_->update->ntimestep;
-        if (output->last_thermo != step)
-        {
-            lmp_->modify->clearstep_compute();   // as Output::write around thermo
-            output->thermo->compute(1);
-            output->last_thermo = step;
-        }
-        lmp_->timer->barrier_stop(TIME_LOOP);
+        if (!started_) return;
+        thermoRow();
+        if (!firstRun_) endOpenEndedRun();   // (a restart write has ended it)
         if (const LAMMPS_NS::FixCPM* cpm = cpmFix()) cpm->printSafeguards();   // as at the end of a run
+    }
+
+    //- The open-ended run ends here (whichflag back to 0, as after any run)
+    void endOpenEndedRun()
+    {
+        lmp_->timer->barrier_stop(TIME_LOOP);
         lmp_->update->whichflag = 0;
+    }
+
+    std::int64_t particleStep() const override { return lmp_->update->ntimestep; }
+
+    //- LIGGGHTS' write_restart migrates the atoms to their ranks (its own
+    //  comm->exchange) before writing them rank by rank, so a run that
+    //  reads the file on as many ranks holds every atom where this one
+    //  does, in the same order. The file is written as file.part and renamed.
+    void writeRestart(const fileName& file) override
+    {
+        if (!started_)
+        {
+            FatalErrorInFunction << "no particle step has run yet" << exit(FatalError);
+        }
+        if (!firstRun_) endOpenEndedRun();
+        const LAMMPS_NS::bigint lastThermo = lmp_->output->last_thermo;
+        const std::string part(file + ".part");
+        quietly([&] { lmp_->input->one(("write_restart " + part).c_str()); });
+        lmp_->output->last_thermo = lastThermo;
+        if (Pstream::master() && std::rename(part.c_str(), file.c_str()) != 0)
+        {
+            FatalErrorInFunction << "cannot rename " << part << " to " << file << exit(FatalError);
+        }
+        firstRun_ = true;
+        quietSetup_ = true;
+        printHeader_ = false;
     }
 
     void run(label nSteps) override
@@ -117,7 +194,26 @@ public:
         if (firstRun_)
         {
             firstRun_ = false;
-            lmp_->input->one(("run " + std::to_string(nSteps)).c_str());
+            started_ = true;
+            const std::string command("run " + std::to_string(nSteps));
+            const bool quiet = quietSetup_;
+            if (quiet)
+            {
+                // the set-up's row is in the log already, the last step's
+                // belongs there only on the script's schedule
+                quietly([&] { lmp_->input->one(command.c_str()); });
+                if (printHeader_) lmp_->output->thermo->header();
+                const int every = lmp_->output->thermo_every;
+                if (every > 0 && update->ntimestep % every == 0)
+                {
+                    lmp_->output->last_thermo = -1;
+                    thermoRow();
+                }
+            }
+            else
+            {
+                lmp_->input->one(command.c_str());
+            }
             // From here on one open-ended run: the output schedule (dumps,
             // thermo) is set once for steps far beyond any coupled run.
             // A run is in progress from here on, as Run::command would say
@@ -129,14 +225,10 @@ public:
             // Output::setup prints a thermo row, the one the run just
             // printed for this step: screen and log are muted for it, and
             // only the header is printed, for the rows to come.
-            FILE* const screen = lmp_->screen;
-            FILE* const logfile = lmp_->logfile;
-            lmp_->screen = nullptr;
-            lmp_->logfile = nullptr;
-            lmp_->output->setup(0);
-            lmp_->screen = screen;
-            lmp_->logfile = logfile;
-            lmp_->output->thermo->header();
+            quietly([this] { lmp_->output->setup(0); });
+            if (!quiet) lmp_->output->thermo->header();
+            quietSetup_ = false;
+            printHeader_ = true;
             // thermo's cpu keyword: the loop time of the open-ended run
             lmp_->timer->init();
             lmp_->timer->barrier_start(TIME_LOOP);
