@@ -287,6 +287,27 @@ if(TARGET cpmFoam)
   # Model B on the same bed
   coupled_test(coupled_fluidized_bed_cpm_modelB 1 fluidizedBed "mode=cpm modelType=B" "${_fluidized_checks}")
 
+  # (issue 12) restart: a run stopped at a write time, killed (SIGKILL)
+  # between writes, or sent SIGTERM, resumes with run-app.sh --resume; the
+  # stopped and killed ones end bit-identical to an uninterrupted run with
+  # the same write times (gas fields, particles, pressure drop, dumps), in
+  # CPM and DEM mode (contact history) and on 2 ranks; every one keeps its
+  # particles and writes one pressure-drop row per step, no thermo row twice
+  set(RESTART_CASE bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/restart-case.sh ${PROJECT_BINARY_DIR}/bin)
+  function(restart_test name np case how t2 dump particles)
+    add_test(NAME ${name} COMMAND ${RESTART_CASE} ${TEST_CASES}/${case} ${TEST_WORK}/${name} ${np} ${how}
+                                  0.02 ${t2} 0.02 ${dump} ${particles} ${ARGN})
+    set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 600 PROCESSORS ${np})
+  endfunction()
+  restart_test(coupled_restart_cpm_stop 1 fluidizedBed stop 0.04 25 11664 --identical)
+  restart_test(coupled_restart_cpm_kill 1 fluidizedBed kill 0.06 25 11664 --identical)
+  restart_test(coupled_restart_cpm_stop_np2 2 fluidizedBed stop 0.04 25 11664 --identical)
+  restart_test(coupled_restart_cpm_term_np2 2 fluidizedBed term 0.06 25 11664)
+  restart_test(coupled_restart_dem_stop 1 fluidizedBedCoarse stop 0.04 500 1620 --identical -- mode=dem)
+  add_test(NAME coupled_error_resume
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/resume-errors.sh ${PROJECT_BINARY_DIR}/bin ${TEST_WORK}/coupled_error_resume)
+  set_tests_properties(coupled_error_resume PROPERTIES LABELS "integration;errors" TIMEOUT 300)
+
   # the main case, cases/goldschmidt, through its own Allrun for 10 coupling
   # steps in each mode (DEM: 200 steps of 1e-5 s): it starts, keeps every
   # particle, writes the pressure drop of every step, and ends
@@ -302,6 +323,24 @@ if(TARGET cpmFoam)
         && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam")
     set_tests_properties(goldschmidt_main_case_${mode} PROPERTIES LABELS integration TIMEOUT 300)
   endforeach()
+
+  # ... and its Allrun --resume: a second Allrun refuses the folder, --resume
+  # continues from the pair at 0.002 s to 0.004 s (20 rows, none twice)
+  set(_work ${TEST_WORK}/goldschmidt_resume)
+  add_test(NAME goldschmidt_allrun_resume
+    COMMAND bash -c "rm -rf ${_work} && mkdir -p ${TEST_WORK} && cp -r ${PROJECT_SOURCE_DIR}/cases/goldschmidt ${_work} && cd ${_work} \
+      && export PATH=${PROJECT_BINARY_DIR}/bin:$PATH CFDCPM_CASES_COMMON=${PROJECT_SOURCE_DIR}/cases/common \
+         CFDCPM_SCRIPTS=${PROJECT_SOURCE_DIR}/scripts OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+      && sed -i 's/^writeInterval .*/writeInterval   0.002;/' CFD/system/controlDict \
+      && ./Allrun cpm --end 0.002 && test -f CFD/restart/0.002.complete \
+      && { if ./Allrun cpm --end 0.004 2> refused.txt; then echo 'a second Allrun ran'; exit 1; fi; } \
+      && grep -q 'continue them with --resume' refused.txt \
+      && ./Allrun --resume --end 0.004 | tee resumed.txt && grep -q 'resuming the cpm run at t = 0.002 s' resumed.txt \
+      && cd CFD && grep -q 'resuming at t = 0.002 s' log.cpmFoam && grep -q '^End' log.cpmFoam \
+      && test $(grep -vc '^#' postProcessing/pressureDrop.dat) -eq 20 \
+      && test $(grep -v '^#' postProcessing/pressureDrop.dat | cut -d' ' -f1 | sort -u | wc -l) -eq 20 \
+      && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam")
+  set_tests_properties(goldschmidt_allrun_resume PROPERTIES LABELS integration TIMEOUT 300)
 
   # validation: scripts/run-validation.sh --quick end to end (CPM-SS, CPM-HC and
   # DEM on the quick bed, from scratch): the report, its plots and every metric

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Resuming goes wrong with a message that names the problem (issue 12):
+#   resume-errors.sh BIN_DIR WORK
+# 1. a script that creates its particles instead of reading the restart;
+# 2. a start time whose pair has no .complete marker (half written);
+# 3. resume-case.sh on a case with no complete pair;
+# 4. run-app.sh --resume on another rank count than the stopped run's.
+set -uo pipefail
+bin=$(cd "$1" && pwd); work=$2
+here=$(cd "$(dirname "$0")" && pwd)
+common=$(cd "$here/../../cases/common" && pwd)
+cases=$(cd "$here/../../cases/tests" && pwd)
+export PATH="$bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+failed=0
+expect() {   # expect NAME MESSAGE COMMAND...: COMMAND fails and prints MESSAGE (stdout, stderr or log.cpmFoam)
+  local name=$1 message=$2; shift 2
+  if "$@" > "$work/$name.out" 2>&1; then echo "FAILED $name: no error"; failed=1; return; fi
+  if grep -qF -- "$message" "$work/$name.out" log.cpmFoam 2>/dev/null; then echo "ok $name"
+  else echo "FAILED $name: missing message: $message"; tail -n 15 "$work/$name.out"; failed=1; fi
+}
+rm -rf "$work"; mkdir -p "$work"
+# settling's script has no resume branch; two writes, at 0.001 and 0.002
+bash "$here/run-coupled-case.sh" "$bin" "$cases/settling" "$work/case" 1 endTime=0.002 \
+  "edit=CFD/system/controlDict:s/^writeInterval .*/writeInterval 0.001;/" > "$work/first.out" 2>&1 \
+  || { tail -n 20 "$work/first.out"; exit 1; }
+cd "$work/case/CFD"
+[ -f restart/0.002.complete ] && [ -f restart/0.002.liggghts ] || { echo "no restart pair at 0.002"; ls restart; exit 1; }
+
+expect script_ignores_restart "must read" \
+  bash -c "bash '$common/resume-case.sh' . && sed -i 's/^endTime .*/endTime 0.003;/' system/controlDict \
+           && bash '$common/run-app.sh' --resume 1 cpmFoam"
+rm -f restart/0.002.complete
+expect half_written_pair "0.002.complete\" does not exist: that time has no complete restart pair" \
+  bash -c "sed -i 's/^startTime .*/startTime 0.002;/' system/controlDict && bash '$common/run-app.sh' --resume 1 cpmFoam"
+rm -rf restart
+expect nothing_to_resume "has no complete restart pair" bash "$common/resume-case.sh" .
+mkdir -p processor0 processor1
+expect wrong_rank_count "resume it on as many ranks (--np 2), not 1" bash "$common/run-app.sh" --resume 1 cpmFoam
+exit $failed
