@@ -1,14 +1,32 @@
 #!/usr/bin/env bash
-# Slurm batch template for a cpmFoam case (CPM or DEM), N MPI ranks.
-#   cd cases/goldschmidt && sbatch --ntasks=8 /path/to/cfd-cpm/scripts/cpmFoam.sbatch cpm
-# Arguments are passed to the case's Allrun (cpm|dem, --end T, --full); the
-# rank count comes from Slurm. Edit the #SBATCH lines for your cluster.
+# Slurm batch template for a cpmFoam case (CPM or DEM) on N MPI ranks.
+#   sbatch --ntasks=N [--nodes=M] scripts/cpmFoam.sbatch CASE [ALLRUN ARGS...]
+#   e.g. sbatch --ntasks=8 scripts/cpmFoam.sbatch cases/goldschmidt cpm --full
+# CASE is the case's source folder (holding Allrun, CFD/, DEM/); it is never
+# written to. The job runs in a copy, RUN_DIR = $CFDCPM_RUN_DIR or
+# <submit dir>/runs/<case name>-<Allrun args joined by '_'>:
+#   - no RUN_DIR yet: the case is copied there and `Allrun ARGS --np N` runs;
+#   - RUN_DIR holds a complete restart pair (a previous job of the same case
+#     and arguments stopped at its time limit, was cancelled or crashed):
+#     `Allrun --resume` goes on from it, with the same mode and end time
+#     (--stress and --cells are the stopped run's already).
+# Five minutes before the time limit Slurm sends SIGUSR1 (--signal below);
+# cpmFoam writes a restart pair at its next step and stops; submit the same
+# command again to go on. With CFDCPM_REQUEUE=1 the job requeues itself
+# (scontrol requeue) when it stopped before the end time.
+# The rank count comes from Slurm (SLURM_NTASKS); mpirun starts the ranks on
+# the allocated nodes (docs/cpmFoam.md, "Restart"; README, "Running in
+# parallel" on decompositions and node counts). Edit the #SBATCH lines for
+# your cluster.
 #SBATCH --job-name=cpmFoam
 #SBATCH --ntasks=4
 #SBATCH --time=24:00:00
+#SBATCH --signal=B:USR1@300
+#SBATCH --requeue
 #SBATCH --output=cpmFoam.%j.out
 set -euo pipefail
-cd "${SLURM_SUBMIT_DIR:-$PWD}"
+submit=${SLURM_SUBMIT_DIR:-$PWD}
+cd "$submit"
 if [ -z "${CFDCPM_ROOT:-}" ]; then
   # sbatch runs a spooled copy of this file, so $0 is not in the checkout:
   # ask Slurm for the submitted path (relative to the submit directory)
@@ -18,10 +36,63 @@ if [ -z "${CFDCPM_ROOT:-}" ]; then
   fi
   CFDCPM_ROOT=$(cd "$(dirname "$(readlink -f "$script")")/.." && pwd)
 fi
-[ -x "$CFDCPM_ROOT/build/bin/cpmFoam" ] || {
-  echo "cpmFoam.sbatch: no build/bin/cpmFoam under $CFDCPM_ROOT; set CFDCPM_ROOT to the CFD-CPM checkout"
+bin=${CFDCPM_BIN:-$CFDCPM_ROOT/build/bin}   # the build's bin/ (an installation's, or another build folder's)
+[ -x "$bin/cpmFoam" ] || {
+  echo "cpmFoam.sbatch: no cpmFoam in $bin; set CFDCPM_ROOT to the CFD-CPM checkout (or CFDCPM_BIN to its bin/)" >&2
   exit 1; }
-export PATH="$CFDCPM_ROOT/build/bin:$PATH" CFDCPM_CASES_COMMON="$CFDCPM_ROOT/cases/common"
+[ $# -ge 1 ] && [ -x "$1/Allrun" ] && [ -d "$1/CFD" ] || {
+  echo "cpmFoam.sbatch: the first argument must be a case folder with Allrun and CFD/ (got '${1:-}')" >&2
+  exit 2; }
+case_src=$(cd "$1" && pwd); shift
+export PATH="$bin:$PATH" CFDCPM_CASES_COMMON="$CFDCPM_ROOT/cases/common"
+export CFDCPM_SCRIPTS="$CFDCPM_ROOT/scripts"
 # a full OpenFOAM installation: source its bashrc here instead
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-./Allrun "$@" --np "${SLURM_NTASKS:-1}"
+np=${SLURM_NTASKS:-1}
+
+tag=$(basename "$case_src"); [ $# -gt 0 ] && tag="$tag-$(IFS=_; echo "$*" | tr -c 'A-Za-z0-9_.\n-' '_')"
+run_dir=${CFDCPM_RUN_DIR:-$submit/runs/$tag}
+args=()
+if ls "$run_dir"/CFD/restart/*.complete > /dev/null 2>&1; then
+  # what a resume keeps of the arguments: the mode and the end time
+  resume=(--resume)
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      cpm|dem) resume+=("$1"); shift ;;
+      --full) resume+=(--end 20); shift ;;
+      --end) resume+=(--end "$2"); shift 2 ;;
+      --stress) shift 2 ;;
+      --cells) shift 4 ;;
+      *) shift ;;
+    esac
+  done
+  args=("${resume[@]}")
+  echo "cpmFoam.sbatch: job ${SLURM_JOB_ID:-(none)} resumes $run_dir on $np rank(s)"
+elif [ -e "$run_dir" ]; then
+  echo "cpmFoam.sbatch: $run_dir exists but holds no complete restart pair; move it away, or set CFDCPM_RUN_DIR" >&2
+  exit 1
+else
+  mkdir -p "$(dirname "$run_dir")"
+  cp -r "$case_src" "$run_dir"
+  args=("$@")
+  echo "cpmFoam.sbatch: job ${SLURM_JOB_ID:-(none)} runs a copy of $case_src in $run_dir on $np rank(s)"
+fi
+
+cd "$run_dir"
+./Allrun "${args[@]}" --np "$np" &
+pid=$!
+trap 'kill -USR1 "$pid" 2>/dev/null' USR1 TERM   # Allrun passes it on: a restart pair, then stop
+while :; do   # a trapped signal ends wait early: wait again while the run writes and stops
+  status=0
+  wait "$pid" || status=$?
+  kill -0 "$pid" 2>/dev/null || break
+done
+[ "$status" = 0 ] || exit "$status"
+end=$(sed -n 's/^endTime *\([^;]*\);.*/\1/p' CFD/system/controlDict)
+reached=$(ls CFD/restart/*.complete 2>/dev/null | sed 's|.*/||; s|\.complete$||' | sort -g | tail -n 1)
+if [ -n "$reached" ] && awk -v a="$reached" -v b="$end" 'BEGIN { exit !(a + 0 < b - 1e-9) }'; then
+  echo "cpmFoam.sbatch: stopped at t = $reached s of $end s; the same sbatch command resumes it"
+  if [ "${CFDCPM_REQUEUE:-0}" = 1 ] && [ -n "${SLURM_JOB_ID:-}" ] && command -v scontrol > /dev/null; then
+    scontrol requeue "$SLURM_JOB_ID"
+  fi
+fi

@@ -342,6 +342,13 @@ if(TARGET cpmFoam)
       && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam")
   set_tests_properties(goldschmidt_allrun_resume PROPERTIES LABELS integration TIMEOUT 300)
 
+  # the Slurm template, run by hand with Slurm's variables: a copy of the
+  # case, stopped by SIGUSR1 (the time limit's signal), resumed by the next job
+  add_test(NAME slurm_template_copy_signal_resume
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/sbatch-check.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin
+            ${TEST_WORK}/slurm_template 2)
+  set_tests_properties(slurm_template_copy_signal_resume PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
+
   # validation: scripts/run-validation.sh --quick end to end (CPM-SS, CPM-HC and
   # DEM on the quick bed, from scratch): the report, its plots and every metric
   # exist and are finite. Exit 3 (tolerances missed) is an answer, not a failure.

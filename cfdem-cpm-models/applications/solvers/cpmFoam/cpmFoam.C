@@ -171,6 +171,13 @@ int main(int argc, char *argv[])
             if (runTime.writeTime()) cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
             runTime.printExecutionTime(Info);
         }
+        // the end time is a restart pair too, off the write schedule or not,
+        // so that a finished run can be extended (Allrun --resume --end T)
+        if (!runTime.writeTime())
+        {
+            runTime.writeNow();
+            cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
+        }
         cloud.log(runTime, true);   // the final numbers, whatever the interval
         cloud.finish();             // LIGGGHTS' last thermo row
     }

@@ -302,11 +302,10 @@ void Foam::cpmParticleCloud::initialise
 )
 {
     mapToGrid(voidfraction, Us, Ksl, KslUs);
-    if (!restart_.resuming())
-    {
-        Ksl = dimensionedScalar(Ksl.dimensions(), Zero);   // no drag known before the first exchange
-        KslUs = dimensionedVector(KslUs.dimensions(), Zero);
-    }
+    // no drag is known before the first exchange (evolve() maps it anew
+    // before the gas solver uses it, in a resumed run too)
+    Ksl = dimensionedScalar(Ksl.dimensions(), Zero);
+    KslUs = dimensionedVector(KslUs.dimensions(), Zero);
     partsAtStart_ = exchange_->particleStepParts();
     wallStart_ = std::chrono::steady_clock::now();
 }

@@ -94,9 +94,7 @@ public:
     //- A run resumed from a restart pair (docs/cpmFoam.md, "Restart")
     bool resuming() const { return restart_.resuming(); }
 
-    //- Maps the particles as they are (before the first step). A new run
-    //  has no drag yet; a resumed one has its particles' last drag
-    //  coefficients, as the run that wrote the pair had
+    //- Maps the particles as they are (before the first step)
     void initialise(volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs);
 
     //- At a write time, after runTime.write(): the particles' restart and
