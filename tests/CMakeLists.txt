@@ -307,6 +307,10 @@ if(TARGET cpmFoam)
   add_test(NAME coupled_error_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/resume-errors.sh ${PROJECT_BINARY_DIR}/bin ${TEST_WORK}/coupled_error_resume)
   set_tests_properties(coupled_error_resume PROPERTIES LABELS "integration;errors" TIMEOUT 300)
+  # faults: NaN/Inf in the gas or the particles, unwritable output, no room
+  add_test(NAME coupled_error_faults
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/fault-errors.sh ${PROJECT_BINARY_DIR}/bin ${TEST_WORK}/coupled_error_faults)
+  set_tests_properties(coupled_error_faults PROPERTIES LABELS "integration;errors" TIMEOUT 300)
 
   # the main case, cases/goldschmidt, through its own Allrun for 10 coupling
   # steps in each mode (DEM: 200 steps of 1e-5 s): it starts, keeps every

@@ -5,7 +5,8 @@
 # inletVelocity=0.1); the special key script=FILE selects the LIGGGHTS script
 # (liggghtsScript in couplingProperties), mode=cpm|dem the particle mode,
 # modelType=A|B the model, endTime=T the end time, and edit=FILE:SED applies
-# `sed -i SED FILE` (FILE relative to the case folder), for bad-input tests.
+# `sed -i SED FILE` (FILE relative to the case folder), for bad-input tests,
+# and touch=FILE makes an empty file there (a file where a folder should be).
 # NP > 1 decomposes the mesh (decomposeParDict's numberOfSubdomains is set
 # to NP) and runs mpirun -np NP cpmFoam -parallel. Logs stay in WORKDIR/CFD.
 set -euo pipefail
@@ -25,6 +26,7 @@ for kv in "$@"; do
               echo "liggghtsInProcessProps { liggghtsScript \"$value\"; }" >> constant/couplingProperties
             fi ;;
     edit) ( cd .. && sed -i "${value#*:}" "${value%%:*}" ) ;;
+    touch) ( cd .. && touch "$value" ) ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
     mode) sed -i "s|^\(particleMode *\)[^;]*;|\1$value;|" constant/couplingProperties ;;
     modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;

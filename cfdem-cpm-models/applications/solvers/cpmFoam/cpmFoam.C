@@ -27,6 +27,7 @@
 #include "cpmParticleCloud.H"
 #include "patchPressure.H"
 #include "cpmRestart.H"
+#include "cpmFaultReport.H"
 
 int main(int argc, char *argv[])
 {
@@ -44,6 +45,7 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     pisoControl piso(mesh);
+    cpmFaultReport::install(Pstream::myProcNo());   // after OpenFOAM's own SIGFPE handler
 
     #include "createFields.H"
 
@@ -51,6 +53,7 @@ int main(int argc, char *argv[])
 
     // The cloud is destroyed (LIGGGHTS closed) before MPI is finalised.
     {
+        cpmFaultReport::setPhase("the start-up (the LIGGGHTS script)");
         cpmParticleCloud cloud(mesh, couplingProperties, rho.value(), nu.value());
         const bool modelA = cloud.modelType() == cpmParticleCloud::ModelType::A;
 
@@ -133,6 +136,7 @@ int main(int argc, char *argv[])
         while (runTime.loop())
         {
             Info<< "Time = " << runTime.timeName() << nl << endl;
+            cpmFaultReport::setTime(runTime.value(), cloud.exchange().particleStep());
 
             cloud.evolve(U, gradp, voidfraction, Us, Ksl, KslUs);
             // eps_f in front of grad p and tau_f: Model A eps_f, Model B 1
@@ -143,6 +147,7 @@ int main(int argc, char *argv[])
             // d(eps_f)/dt of this step, used by UEqn, every pEqn and the continuity error
             const volScalarField ddtVoidfraction(fvc::ddt(voidfraction));
 
+            cpmFaultReport::setPhase("the gas solver");
             const auto momentumStart = std::chrono::steady_clock::now();
             #include "UEqn.H"
             const auto pressureStart = std::chrono::steady_clock::now();
@@ -167,8 +172,18 @@ int main(int argc, char *argv[])
             }
 
             cloud.log(runTime);
-            runTime.write();
-            if (runTime.writeTime()) cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
+            cpmFaultReport::setPhase("writing the results");
+            const bool written = runTime.write();
+            if (runTime.writeTime())
+            {
+                if (!written)
+                {
+                    FatalErrorInFunction
+                        << "the gas fields of t = " << runTime.timeName() << " s could not be written (a full"
+                        << " disk?): no restart pair at that time" << exit(FatalError);
+                }
+                cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
+            }
             runTime.printExecutionTime(Info);
         }
         // the end time is a restart pair too, off the write schedule or not,

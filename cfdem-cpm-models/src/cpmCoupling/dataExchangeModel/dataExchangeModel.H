@@ -94,6 +94,9 @@ public:
     //- Global number of particles
     virtual double totalParticles() const = 0;
 
+    //- The particle code's id of local atom i (for messages)
+    virtual long atomId(std::size_t i) const = 0;
+
     //- The grid of the script's fix cpm (false: the script has none, DEM)
     virtual bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const = 0;
 

@@ -6,7 +6,9 @@
 #include <mpi.h>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include "cpmFaultReport.H"
 #include "cpm/grid.hpp"
 #include "cpm/mapping.hpp"
 
@@ -88,6 +90,7 @@ Foam::cpmParticleCloud::cpmParticleCloud
     }
     checkCpmGridIsMesh();
     initialParticles_ = exchange_->totalParticles();
+    restart_.checkOutput(mesh.time(), initialParticles_, returnReduce(double(mesh.nCells()), sumOp<double>()));
     if (restart_.resuming())
     {
         const fileName file(restart_.particleFile(mesh.time()));
@@ -137,6 +140,64 @@ void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
 }
 
 
+// A NaN or Inf stops the run at once (docs/cpmFoam.md, "Faults"): the gas on
+// the grid is the same on every rank, so every rank finds the same cell.
+void Foam::cpmParticleCloud::checkGasFinite() const
+{
+    static const char* const names[kGas] = {"U", "U", "U", "grad p", "grad p", "grad p", "voidfraction", "p"};
+    const auto bad = std::find_if_not(gasOnGrid_.begin(), gasOnGrid_.end(), [](double v) { return std::isfinite(v); });
+    if (bad == gasOnGrid_.end()) return;
+    const std::size_t k = std::size_t(bad - gasOnGrid_.begin());
+    std::ostringstream what;
+    what << "non-finite gas field " << names[k % kGas] << " (" << *bad << ") in grid cell " << k/kGas
+         << " (global index) before the particle step at t = " << mesh_.time().timeName()
+         << " s: the gas solver diverged (check the time step, the boundary conditions, minVoidfraction)";
+    stopWithFieldsWritten(what.str());
+}
+
+
+// Each rank checks its own atoms; the rank that has a bad one says which.
+void Foam::cpmParticleCloud::checkParticlesFinite()
+{
+    localParticles atoms = exchange_->particles();
+    label bad = 0;
+    for (std::size_t i = 0; i < atoms.size(); ++i)
+    {
+        const double* x = atoms.position.at(i);
+        const double* v = atoms.velocity.at(i);
+        bool finite = true;
+        for (int d = 0; d < 3; ++d) finite = finite && std::isfinite(x[d]) && std::isfinite(v[d]);
+        if (!finite && bad++ == 0)
+        {
+            Pout<< "cpmFoam: rank " << Pstream::myProcNo() << ": atom " << exchange_->atomId(i)
+                << " has position (" << x[0] << " " << x[1] << " " << x[2] << ") and velocity ("
+                << v[0] << " " << v[1] << " " << v[2] << ") after particle step " << exchange_->particleStep()
+                << endl;
+        }
+    }
+    const label badAnywhere = returnReduce(bad, sumOp<label>());
+    if (badAnywhere == 0) return;
+    const label firstRank = returnReduce(bad > 0 ? Pstream::myProcNo() : Pstream::nProcs(), minOp<label>());
+    std::ostringstream what;
+    what << badAnywhere << " particle(s) with a non-finite position or velocity after particle step "
+         << exchange_->particleStep() << " (t = " << mesh_.time().timeName() << " s), the first on rank "
+         << firstRank << " (its line above names the atom): check the particle time step and the forces";
+    stopWithFieldsWritten(what.str());
+}
+
+
+// What the run has goes to disk (the gas fields of this time, not a restart
+// pair: the particles may be bad), then every rank stops.
+void Foam::cpmParticleCloud::stopWithFieldsWritten(const std::string& what) const
+{
+    Time& runTime = const_cast<Time&>(mesh_.time());   // the fields are the solver's; writing them is all this does
+    runTime.writeNow();
+    FatalErrorInFunction
+        << what.c_str() << ". The gas fields of t = " << runTime.timeName() << " s are written for inspection;"
+        << " resume from the newest complete restart pair (Allrun --resume)" << exit(FatalError);
+}
+
+
 void Foam::cpmParticleCloud::pushToParticles
 (
     const volVectorField& U,
@@ -164,6 +225,7 @@ void Foam::cpmParticleCloud::pushToParticles
         forAll(p, celli) gasLocal_[kGas*celli + 7] = rho*p[celli];
     }
     grid_.gather(gasLocal_.data(), kGas, gasOnGrid_);
+    checkGasFinite();
 
     const cpm::Grid& g = grid_.grid();
     const double* faceGradient[3] = {nullptr, nullptr, nullptr};
@@ -337,10 +399,14 @@ void Foam::cpmParticleCloud::evolve
         return std::chrono::duration<double>(b - a).count();
     };
     const auto t0 = clock::now();
+    cpmFaultReport::setPhase("gas to particles (interpolation, drag)");
     pushToParticles(U, gradp, voidfraction);
     const auto t1 = clock::now();
+    cpmFaultReport::setPhase("the particle step (LIGGGHTS)");
     exchange_->run(particleSteps_);
+    checkParticlesFinite();
     const auto t2 = clock::now();
+    cpmFaultReport::setPhase("particles to gas (mapping)");
     mapToGrid(voidfraction, Us, Ksl, KslUs);
     const auto t3 = clock::now();
     pushSeconds_ += seconds(t0, t1);

@@ -27,6 +27,7 @@
 #include "cpm/collision.hpp"   // cpm::FaceVectorField
 
 #include <chrono>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -76,6 +77,9 @@ private:
     void facePressureGradient(const cpm::Grid& g);
 
     void checkCpmGridIsMesh() const;
+    void checkGasFinite() const;
+    void checkParticlesFinite();
+    [[noreturn]] void stopWithFieldsWritten(const std::string& what) const;
     void pushToParticles(const volVectorField& U, const volVectorField& gradp, const volScalarField& voidfraction);
     void mapToGrid
     (

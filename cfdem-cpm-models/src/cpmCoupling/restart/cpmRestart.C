@@ -10,7 +10,10 @@
 #include "Pstream.H"
 
 #include <mpi.h>
+#include <sys/statvfs.h>
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -21,6 +24,36 @@ namespace
 {
 const char* const particleSuffix = ".liggghts";
 const char* const completeSuffix = ".complete";
+
+// LIGGGHTS' restart file per particle (measured: 216 B for the coupled
+// sphere atoms of cases/tests, more with DEM's contact history)
+constexpr double restartBytesPerParticle = 300;
+
+// true if a file can be written in dir (and is removed again)
+bool canWriteIn(const Foam::fileName& dir)
+{
+    if (!Foam::isDir(dir) && !Foam::mkDir(dir)) return false;
+    const Foam::fileName probe(dir/".cfdcpm-write-test");
+    bool ok;
+    {
+        std::ofstream os(probe);
+        os << "CFD-CPM checks that this folder can be written\n";
+        os.flush();
+        ok = bool(os);
+    }
+    Foam::rm(probe);
+    return ok;
+}
+
+// free bytes on the disk holding dir; CFDCPM_TEST_FREE_BYTES stands in for
+// it in the tests (a full disk cannot be made without privileges)
+double freeBytes(const Foam::fileName& dir)
+{
+    if (const char* test = std::getenv("CFDCPM_TEST_FREE_BYTES")) return std::atof(test);
+    struct statvfs fs;
+    if (statvfs(dir.c_str(), &fs) != 0) return -1;
+    return double(fs.f_bavail)*double(fs.f_frsize);
+}
 }
 
 
@@ -65,6 +98,61 @@ Foam::cpmRestart::cpmRestart(const Time& runTime, const dictionary& couplingDict
 }
 
 
+void Foam::cpmRestart::checkOutput(const Time& runTime, double particles, double cells) const
+{
+    // every rank its own time folders' parent (processorN in parallel)
+    const fileName caseDir(runTime.rootPath()/runTime.globalCaseName());
+    std::vector<fileName> dirs{runTime.path()};
+    if (Pstream::master())
+    {
+        dirs.push_back(dir_);
+        dirs.push_back(caseDir/"postProcessing");
+    }
+    label unwritable = 0;
+    for (const fileName& d : dirs)
+    {
+        if (!canWriteIn(d))
+        {
+            Pout<< "cpmFoam: cannot write in " << d << endl;
+            ++unwritable;
+        }
+    }
+    if (returnReduce(unwritable, sumOp<label>()) > 0)
+    {
+        FatalErrorInFunction
+            << "the run could not write its results: a folder above cannot be written (permissions, a file of"
+            << " that name, a read-only or full disk); nothing has been run" << exit(FatalError);
+    }
+
+    // what the run writes: gas fields at every write time (U, p, phi,
+    // voidfraction, Us, Ksl: about 12 values per cell) and the newest
+    // particle restart files; the scripts' own dumps come on top
+    const dictionary& control = runTime.controlDict();
+    const word writeControl(control.get<word>("writeControl"));
+    scalar interval = control.get<scalar>("writeInterval");
+    if (writeControl == "timeStep") interval *= runTime.deltaTValue();
+    else if (writeControl != "runTime" && writeControl != "adjustableRunTime") return;   // clock-based: unknown
+    const scalar span = runTime.endTime().value() - runTime.value();
+    const double writes = std::ceil(span/max(interval, SMALL)) + 1;   // + the pair at the end time
+    const double bytesPerValue = runTime.writeFormat() == IOstream::BINARY ? 8 : IOstream::defaultPrecision() + 7;
+    const double fieldBytes = 12*cells*bytesPerValue;
+    const double particleBytes = restartBytesPerParticle*particles;
+    const double files = keep_ == 0 ? writes : std::min(writes, double(keep_ + 1));
+    const double need = writes*fieldBytes + files*particleBytes;
+    const double have = Pstream::master() ? freeBytes(dir_) : 0;
+    if (Pstream::master() && have >= 0 && have < need)
+    {
+        const double MB = 1e6;
+        FatalErrorInFunction
+            << "the disk holding " << dir_ << " has " << have/MB << " MB free, and this run writes about "
+            << need/MB << " MB (" << writes << " write times of " << fieldBytes/MB << " MB of gas fields, "
+            << files << " particle restart files of " << particleBytes/MB << " MB), besides the scripts' dumps:"
+            << " free some space, write less often (writeInterval) or keep fewer restarts (keepRestarts);"
+            << " nothing has been run" << exit(FatalError);
+    }
+}
+
+
 Foam::fileName Foam::cpmRestart::particleFile(const Time& runTime) const
 {
     return resuming_ ? fileName(dir_/runTime.timeName() + particleSuffix) : fileName();
@@ -79,6 +167,12 @@ void Foam::cpmRestart::write(const Time& runTime, dataExchangeModel& exchange, d
     MPI_Barrier(MPI_COMM_WORLD);
     if (Pstream::master())
     {
+        if (fileSize(base + particleSuffix) <= 0)
+        {
+            FatalErrorInFunction
+                << "the particles' restart " << base + particleSuffix << " was not written (a full disk?):"
+                << " no restart pair at t = " << runTime.timeName() << " s" << exit(FatalError);
+        }
         const fileName part(base + completeSuffix + ".part");
         {
             OFstream os(part);
@@ -89,6 +183,13 @@ void Foam::cpmRestart::write(const Time& runTime, dataExchangeModel& exchange, d
                 << "particleStep     " << exchange.particleStep() << ";" << nl
                 << "particles        " << exchange.totalParticles() << ";" << nl
                 << "initialParticles " << initialParticles << ";" << nl;
+            os.flush();
+            if (!os.good())
+            {
+                FatalErrorInFunction
+                    << "cannot write " << part << " (a full disk?): no restart pair at t = " << runTime.timeName()
+                    << " s" << exit(FatalError);
+            }
         }
         if (!mv(part, base + completeSuffix))
         {

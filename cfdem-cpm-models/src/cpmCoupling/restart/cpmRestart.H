@@ -53,6 +53,12 @@ public:
     double particles() const { return particles_; }
     double initialParticles() const { return initialParticles_; }
 
+    //- Before the first step, every rank: the case's output folders can be
+    //  written, and the disk has room for the run's gas fields and restart
+    //  files (docs/cpmFoam.md, "Faults"); stops with a message otherwise.
+    //  particles and cells: the global counts
+    void checkOutput(const Time& runTime, double particles, double cells) const;
+
     //- After runTime.write(): the particles' file, then the .complete
     //  marker (every rank calls it)
     void write(const Time& runTime, dataExchangeModel& exchange, double initialParticles) const;

@@ -26,6 +26,8 @@
 
 #include <mpi.h>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "lammps.h"
@@ -39,6 +41,39 @@
 #include "update.h"
 #include "fix.h"
 #include "fix_cpm.h"
+
+namespace
+{
+// LIGGGHTS stops a run on an error by exit(1) (Error::all), with its message
+// in log.liggghts only: this exit handler repeats it in cpmFoam's output,
+// where the user looks. Armed while LIGGGHTS runs (InLiggghts), rank 0 only.
+std::string liggghtsLogToReport;
+bool insideLiggghts = false;
+
+struct InLiggghts
+{
+    InLiggghts() { insideLiggghts = true; }
+    ~InLiggghts() { insideLiggghts = false; }
+};
+
+void reportLiggghtsError()
+{
+    if (!insideLiggghts || liggghtsLogToReport.empty()) return;
+    std::ifstream log(liggghtsLogToReport);
+    std::string line, error;
+    while (std::getline(log, line))
+    {
+        if (line.compare(0, 6, "ERROR:") == 0) error = line;
+    }
+    std::fprintf
+    (
+        stdout, "\n--> cpmFoam: LIGGGHTS stopped the run: %s\n    (see %s; Allrun --resume goes on from the"
+        " newest complete restart pair)\n", error.empty() ? "(no ERROR line in its log)" : error.c_str(),
+        liggghtsLogToReport.c_str()
+    );
+    std::fflush(stdout);
+}
+}
 
 namespace Foam
 {
@@ -129,6 +164,11 @@ public:
         };
         int argc = sizeof(args)/sizeof(args[0]);
         lmp_ = new LAMMPS_NS::LAMMPS(argc, const_cast<char**>(args), MPI_COMM_WORLD);
+        if (Pstream::master())
+        {
+            static const bool registered = std::atexit(reportLiggghtsError) == 0;
+            if (registered) liggghtsLogToReport = cwd()/"log.liggghts";
+        }
         if (resume)
         {
             lmp_->input->one("log log.liggghts append");
@@ -137,6 +177,7 @@ public:
         Info<< "LIGGGHTS in-process: running " << script.c_str();
         if (resume) Info<< " to resume from " << restartFile.c_str();
         Info<< " (log: log.liggghts)" << endl;
+        const InLiggghts guard;
         lmp_->input->file(script.c_str());
     }
 
@@ -177,6 +218,7 @@ public:
         if (!firstRun_) endOpenEndedRun();
         const LAMMPS_NS::bigint lastThermo = lmp_->output->last_thermo;
         const std::string part(file + ".part");
+        const InLiggghts guard;
         quietly([&] { lmp_->input->one(("write_restart " + part).c_str()); });
         lmp_->output->last_thermo = lastThermo;
         if (Pstream::master() && std::rename(part.c_str(), file.c_str()) != 0)
@@ -190,6 +232,7 @@ public:
 
     void run(label nSteps) override
     {
+        const InLiggghts guard;
         LAMMPS_NS::Update* update = lmp_->update;
         if (firstRun_)
         {
@@ -264,6 +307,8 @@ public:
     }
 
     double totalParticles() const override { return double(lmp_->atom->natoms); }
+
+    long atomId(std::size_t i) const override { return long(lmp_->atom->tag[i]); }
 
     //- The script's fix cpm (nullptr: none, DEM)
     const LAMMPS_NS::FixCPM* cpmFix() const
