@@ -262,30 +262,40 @@ if(TARGET cpmFoam)
     REQUIRES packed_bed_U0.05)
 
   # (3) + (4) a bed fluidised at about 2 U_mf: time-averaged pressure drop =
-  # bed weight / area; particle count constant; continuity errors small
+  # bed weight / area; particle count constant; continuity errors small.
+  # The time-averaged pressure drop of these small bubbling beds scatters
+  # between realisations that differ only in round-off (three coarse CPM
+  # runs over 0.3-0.6 s: +1.6%, -2.8%, -3.9%; Model B's 0.1 s block means
+  # over 0.3-1 s range from 283 to 400 Pa), so the CPM runs go to 1 s
+  # (window 0.3-1 s) and the tolerance is 3%, or 2.5 standard errors of the
+  # average (from 0.1 s blocks) where the bed's own scatter is larger.
   set(_bed_mass 0.0152681403)   # 11,664 x 2500 kg/m^3 x pi/6 (1 mm)^3
-  set(_fluidized_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass ${_bed_mass} --area 4e-4 --from 0.3 --rtol 0.03 \
+  set(_fluidized_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass ${_bed_mass} --area 4e-4 --from 0.3 --rtol 0.03 --sigmas 2.5 \
      && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat && ${CHECK_COUPLED} continuity log.cpmFoam")
-  # ... and LIGGGHTS' output on the script's schedule (thermo 500 over 3,000 steps)
-  coupled_test(coupled_fluidized_bed_cpm 1 fluidizedBed "mode=cpm" "${_fluidized_checks} \
-     && ${CHECK_COUPLED} thermo-steps log.liggghts --every 500 --last 3000" SETUP fluidized_np1)
-  coupled_test(coupled_fluidized_bed_cpm_np2 2 fluidizedBed "mode=cpm" "${_fluidized_checks} \
-     && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_fluidized_bed_cpm/CFD/postProcessing/pressureDrop.dat --from 0.3 --rtol 0.03"
+  # ... and LIGGGHTS' output on the script's schedule (thermo 500 over 5,000 steps)
+  coupled_test(coupled_fluidized_bed_cpm 1 fluidizedBed "mode=cpm endTime=1" "${_fluidized_checks} \
+     && ${CHECK_COUPLED} thermo-steps log.liggghts --every 500 --last 5000" SETUP fluidized_np1)
+  coupled_test(coupled_fluidized_bed_cpm_np2 2 fluidizedBed "mode=cpm endTime=1" "${_fluidized_checks} \
+     && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_fluidized_bed_cpm/CFD/postProcessing/pressureDrop.dat --from 0.3 --rtol 0.05"
     REQUIRES fluidized_np1)
   # the same checks in both modes on a coarser bed (1,620 beads of 2 mm at
   # about 2 U_mf), small enough for DEM's 20 substeps per fluid step
-  set(_coarse_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0169646 --area 4e-4 --from 0.3 --rtol 0.03 \
+  set(_coarse_checks "${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0169646 --area 4e-4 --from 0.3 --rtol 0.03 --sigmas 2.5 \
      && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat && ${CHECK_COUPLED} continuity log.cpmFoam")
   foreach(mode cpm dem)
     set(_extra "")
+    set(_end "endTime=1")
+    if(mode STREQUAL "dem")   # DEM stays at 0.6 s (its 20 substeps cost)
+      set(_end "")
+    endif()
     if(mode STREQUAL "dem")   # 20 DEM steps per coupling step, thermo 2000 over 60,000 steps
       set(_extra " && ${CHECK_COUPLED} thermo-steps log.liggghts --every 2000 --last 60000 --first 20")
     endif()
-    coupled_test(coupled_fluidized_bed_coarse_${mode} 1 fluidizedBedCoarse "mode=${mode}" "${_coarse_checks}${_extra}")
+    coupled_test(coupled_fluidized_bed_coarse_${mode} 1 fluidizedBedCoarse "mode=${mode} ${_end}" "${_coarse_checks}${_extra}")
   endforeach()
 
   # Model B on the same bed
-  coupled_test(coupled_fluidized_bed_cpm_modelB 1 fluidizedBed "mode=cpm modelType=B" "${_fluidized_checks}")
+  coupled_test(coupled_fluidized_bed_cpm_modelB 1 fluidizedBed "mode=cpm modelType=B endTime=1" "${_fluidized_checks}")
 
   # (issue 12) restart: a run stopped at a write time, killed (SIGKILL)
   # between writes, or sent SIGTERM, resumes with run-app.sh --resume; the

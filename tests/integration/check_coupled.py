@@ -4,8 +4,10 @@
   check_coupled.py ergun DP_FILE --U U --d D --eps-s E --L L [--rho R --mu M] [--rtol 0.05]
       last pressure drop of postProcessing/pressureDrop.dat vs the Ergun
       equation for superficial velocity U through a bed of length L.
-  check_coupled.py weight DP_FILE --mass M --area A [--from T] [--rtol 0.03]
-      time-averaged pressure drop (t >= T) vs the bed weight M g / A.
+  check_coupled.py weight DP_FILE --mass M --area A [--from T] [--rtol 0.03] [--sigmas K --block B]
+      time-averaged pressure drop (t >= T) vs the bed weight M g / A; with
+      --sigmas the tolerance is at least K standard errors of the average,
+      estimated from the scatter of B-second block means.
   check_coupled.py compare DP_A DP_B [--from T] [--rtol 0.03]
       time-averaged pressure drops of two runs agree.
   check_coupled.py count DP_FILE
@@ -70,11 +72,32 @@ def ergun(args):
                    abs(got - expected) / expected, args.rtol)
 
 
+def block_error(path, t0, block):
+    """Standard error of the time average (t >= t0) from the scatter of its
+    means over blocks of `block` seconds (a bubbling bed's pressure drop is
+    correlated over a bubble period, so single rows would understate it)."""
+    rows = [r for r in read_dp(path) if r[0] >= t0]
+    blocks = {}
+    for r in rows:
+        blocks.setdefault(int((r[0] - t0) / block), []).append(r[1])
+    means = [sum(v) / len(v) for v in blocks.values() if len(v) > 1]
+    if len(means) < 3:
+        fail(f"fewer than 3 blocks of {block} s after t = {t0} in {path}")
+    m = sum(means) / len(means)
+    return (sum((x - m) ** 2 for x in means) / (len(means) - 1) / len(means)) ** 0.5
+
+
 def weight(args):
     dp, n = mean_dp(args.dp, args.t0)
     expected = args.mass * G / args.area
+    rtol = args.rtol
+    if args.sigmas:
+        se = block_error(args.dp, args.t0, args.block) / expected
+        print(f"standard error of the average from {args.block} s blocks: {se:.2%} of the weight; "
+              f"tolerance max({args.rtol:.0%}, {args.sigmas} x {se:.2%})")
+        rtol = max(rtol, args.sigmas * se)
     check_relative(f"time-averaged pressure drop {dp:.5g} Pa over {n} steps vs bed weight/area {expected:.5g} Pa",
-                   abs(dp - expected) / expected, args.rtol)
+                   abs(dp - expected) / expected, rtol)
 
 
 def compare(args):
@@ -160,6 +183,8 @@ def main():
     w.add_argument("--area", type=float, required=True)
     w.add_argument("--from", dest="t0", type=float, default=0)
     w.add_argument("--rtol", type=float, default=0.03)
+    w.add_argument("--sigmas", type=float, default=0, help="widen rtol to this many block standard errors")
+    w.add_argument("--block", type=float, default=0.1, help="block length [s] for the standard error")
     c = sub.add_parser("compare")
     c.add_argument("dp")
     c.add_argument("other")

@@ -161,6 +161,13 @@ Foam::fileName Foam::cpmRestart::particleFile(const Time& runTime) const
 
 void Foam::cpmRestart::write(const Time& runTime, dataExchangeModel& exchange, double initialParticles) const
 {
+    if (exchange.totalParticles() == 0)
+    {
+        // LIGGGHTS' set-up stops on an empty granular system ("Atom types
+        // must start from 1"): there is nothing to resume
+        Info<< "cpmFoam: no particles left: no restart pair at t = " << runTime.timeName() << " s" << endl;
+        return;
+    }
     const fileName base(dir_/runTime.timeName());
     exchange.writeRestart(base + particleSuffix);
     // every rank's fields and particles are written once all ranks are here

@@ -219,7 +219,7 @@ public:
         const LAMMPS_NS::bigint lastThermo = lmp_->output->last_thermo;
         const std::string part(file + ".part");
         const InLiggghts guard;
-        quietly([&] { lmp_->input->one(("write_restart " + part).c_str()); });
+        lmp_->input->one(("write_restart " + part).c_str());
         lmp_->output->last_thermo = lastThermo;
         if (Pstream::master() && std::rename(part.c_str(), file.c_str()) != 0)
         {
