@@ -261,6 +261,15 @@ if(TARGET cpmFoam)
      && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_packed_bed_U0.05/CFD/postProcessing/pressureDrop.dat --rtol 0.03"
     REQUIRES packed_bed_U0.05)
 
+  # (issue 12) any decomposition: the packed bed on 1-4 ranks, split in z, y,
+  # both, 3 ranks, scotch, gives the np 1 pressure drop (to the 8 digits of
+  # pressureDrop.dat, with the linear solvers at 1e-12); a LIGGGHTS grid that
+  # is not the gas's is stopped with both named
+  add_test(NAME coupled_packed_bed_decompositions
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/decompositions.sh ${PROJECT_BINARY_DIR}/bin
+            ${TEST_WORK}/coupled_packed_bed_decompositions 1e-7)
+  set_tests_properties(coupled_packed_bed_decompositions PROPERTIES LABELS integration TIMEOUT 600 PROCESSORS 2)
+
   # (3) + (4) a bed fluidised at about 2 U_mf: time-averaged pressure drop =
   # bed weight / area; particle count constant; continuity errors small.
   # The time-averaged pressure drop of these small bubbling beds scatters

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # Meshes a case and runs an application on it, serial or on NP MPI ranks.
-#   cases/common/run-app.sh [--resume] NP APP [ARGS...]   (run in the case's CFD/)
-# blockMesh; for NP > 1 sets numberOfSubdomains and the split count (the one
-# entry of `n (a b c)` that is not 1) in system/decomposeParDict, runs
-# decomposePar and then `mpirun -np NP APP -parallel`. Output goes to
-# log.blockMesh, log.decomposePar and log.<APP name>; the exit status is APP's.
+#   cases/common/run-app.sh [--resume] [--decompose SPEC] NP APP [ARGS...]   (run in the case's CFD/)
+# blockMesh; for NP > 1 sets system/decomposeParDict, runs decomposePar and
+# then `mpirun -np NP APP -parallel`. SPEC: simple:AxBxC (OpenFOAM's simple
+# method, A x B x C = NP sub-domains along x, y, z) or scotch (the graph
+# partition, as ptscotch through redistributePar -decompose). Without it
+# the dictionary's own method stays: for simple, the one entry of n (a b c)
+# that is not 1 becomes NP (a split along one axis); an n with more entries
+# must already give NP. cpmFoam gives LIGGGHTS the same processor grid
+# (docs/cpmFoam.md, "Parallel runs"). Output goes to log.blockMesh,
+# log.decomposePar and log.<APP name>; the exit status is APP's.
 # --resume (a case that resume-case.sh has prepared): no meshing or
 # decomposition, the mesh and processor folders are the stopped run's, and
 # the log is appended to. SIGTERM or SIGUSR1 (a batch system's time limit)
@@ -12,8 +17,9 @@
 # (docs/cpmFoam.md, "Restart").
 # CFDCPM_MPIRUN_ARGS adds mpirun options (the tests use --oversubscribe).
 set -euo pipefail
-resume=0
+resume=0; decompose=""
 [ "${1:-}" = --resume ] && { resume=1; shift; }
+[ "${1:-}" = --decompose ] && { decompose=$2; shift 2; }
 np=$1; app=$2; shift 2
 log=log.$(basename "$app")
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
@@ -30,13 +36,55 @@ else
   blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; exit 1; }
   : > "$log"
 fi
-if [ "$np" -gt 1 ] && [ "$resume" = 0 ]; then
-  sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/; s/n (1 1 [0-9]*)/n (1 1 $np)/; s/n (1 [0-9]* 1)/n (1 $np 1)/" \
-    system/decomposeParDict
-  decomposePar -force > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
-fi
 pass=(-x WM_PROJECT_DIR)   # the environment the ranks need, where it is set
 for v in OMPI_ALLOW_RUN_AS_ROOT OMPI_ALLOW_RUN_AS_ROOT_CONFIRM; do [ -n "${!v:-}" ] && pass+=(-x "$v"); done
+set_decomposition() {   # method [a b c]
+  sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/; s/^method .*/method          $1;/" system/decomposeParDict
+  if [ "$1" = simple ]; then
+    if grep -q "^coeffs" system/decomposeParDict; then
+      sed -i "s/^coeffs .*/coeffs          { n ($2 $3 $4); }/" system/decomposeParDict
+    else
+      echo "coeffs          { n ($2 $3 $4); }" >> system/decomposeParDict
+    fi
+  fi
+}
+if [ "$np" -gt 1 ] && [ "$resume" = 0 ]; then
+  case "$decompose" in
+    scotch) set_decomposition ptscotch ;;   # Debian's serial scotch plug-in is a stub: see below
+    simple:*)
+      IFS=x read -r a b c <<< "${decompose#simple:}"
+      [[ "$a $b $c" =~ ^[1-9][0-9]*\ [1-9][0-9]*\ [1-9][0-9]*$ ]] && [ $((a * b * c)) -eq "$np" ] || {
+        echo "run-app.sh: --decompose $decompose: A x B x C must be $np sub-domains (the rank count)" >&2; exit 2; }
+      set_decomposition simple "$a" "$b" "$c" ;;
+    "")
+      method=$(sed -n 's/^method *\([a-zA-Z]*\);.*/\1/p' system/decomposeParDict)
+      if [ "$method" = simple ]; then
+        read -r a b c <<< "$(sed -n 's/.*n (\([0-9]*\) \([0-9]*\) \([0-9]*\)).*/\1 \2 \3/p' system/decomposeParDict)"
+        split=0; for k in $a $b $c; do [ "$k" -gt 1 ] && split=$((split + 1)); done
+        if [ "$split" -le 1 ]; then   # one split axis (or none: z): it takes the rank count
+          if [ "$a" -gt 1 ]; then a=$np; elif [ "$b" -gt 1 ]; then b=$np; else c=$np; fi
+        elif [ $((a * b * c)) -ne "$np" ]; then
+          echo "run-app.sh: system/decomposeParDict's simple n ($a $b $c) gives $((a * b * c)) sub-domains, not $np:" \
+               "pass --decompose simple:AxBxC (or --np $((a * b * c)))" >&2; exit 2
+        fi
+        set_decomposition simple "$a" "$b" "$c"
+      else
+        set_decomposition "$method"
+      fi ;;
+    *) echo "run-app.sh: --decompose '$decompose' is not simple:AxBxC or scotch" >&2; exit 2 ;;
+  esac
+  if [ "$(sed -n 's/^method *\([a-zA-Z]*\);.*/\1/p' system/decomposeParDict)" = ptscotch ]; then
+    # Debian's OpenFOAM v1912 ships libscotchDecomp.so as the dummy stub
+    # (decomposePar: "Please install <scotch>"); its MPI plug-in ptscotch is
+    # real, and redistributePar -decompose runs it on the ranks
+    rm -rf processor[0-9]*
+    # shellcheck disable=SC2086
+    mpirun -np "$np" ${CFDCPM_MPIRUN_ARGS:-} "${pass[@]}" redistributePar -decompose -parallel > log.decomposePar 2>&1 \
+      || { tail -n 20 log.decomposePar; exit 1; }
+  else
+    decomposePar -force > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
+  fi
+fi
 # The application runs in the background, so that this script can pass a
 # SIGTERM or SIGUSR1 on as SIGUSR1 (the controlDicts' stopAtWriteNowSignal:
 # mpirun kills its ranks on SIGTERM but forwards SIGUSR1) and wait for the

@@ -6,7 +6,8 @@
 # (liggghtsScript in couplingProperties), mode=cpm|dem the particle mode,
 # modelType=A|B the model, endTime=T the end time, and edit=FILE:SED applies
 # `sed -i SED FILE` (FILE relative to the case folder), for bad-input tests,
-# and touch=FILE makes an empty file there (a file where a folder should be).
+# and touch=FILE makes an empty file there (a file where a folder should be);
+# decompose=SPEC is run-app.sh's --decompose (simple:AxBxC or scotch).
 # NP > 1 decomposes the mesh (decomposeParDict's numberOfSubdomains is set
 # to NP) and runs mpirun -np NP cpmFoam -parallel. Logs stay in WORKDIR/CFD.
 set -euo pipefail
@@ -17,6 +18,7 @@ rm -rf "$work"; mkdir -p "$work"
 cp -r "$src/." "$work/"
 bash "$common/prepare-case.sh" "$work"
 cd "$work/CFD"
+decompose=()
 for kv in "$@"; do
   key=${kv%%=*}; value=${kv#*=}
   case "$key" in
@@ -27,6 +29,7 @@ for kv in "$@"; do
             fi ;;
     edit) ( cd .. && sed -i "${value#*:}" "${value%%:*}" ) ;;
     touch) ( cd .. && touch "$value" ) ;;
+    decompose) decompose=(--decompose "$value") ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
     mode) sed -i "s|^\(particleMode *\)[^;]*;|\1$value;|" constant/couplingProperties ;;
     modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;
@@ -39,5 +42,5 @@ for kv in "$@"; do
 done
 export PATH="$bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1   # tests run as root
-CFDCPM_MPIRUN_ARGS=--oversubscribe bash "$common/run-app.sh" "$np" cpmFoam || { tail -n 40 log.cpmFoam; exit 1; }
+CFDCPM_MPIRUN_ARGS=--oversubscribe bash "$common/run-app.sh" "${decompose[@]}" "$np" cpmFoam || { tail -n 40 log.cpmFoam; exit 1; }
 grep "cpmFoam: t =" log.cpmFoam | tail -n 1

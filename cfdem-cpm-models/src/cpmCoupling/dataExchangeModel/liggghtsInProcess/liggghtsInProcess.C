@@ -23,8 +23,11 @@
 #include "addToRunTimeSelectionTable.H"
 #include "OSspecific.H"
 #include "Pstream.H"
+#include "IFstream.H"
+#include "Vector.H"
 
 #include <mpi.h>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -33,6 +36,7 @@
 #include "lammps.h"
 #include "input.h"
 #include "atom.h"
+#include "comm.h"
 #include "integrate.h"
 #include "modify.h"
 #include "output.h"
@@ -157,10 +161,14 @@ public:
         const bool resume = !restartFile.empty();
         const std::string resumeFlag(resume ? "1" : "0");
         const std::string restartPath(resume ? restartFile : fileName("none"));
+        // LIGGGHTS' processor grid follows the gas's decomposition: simple's
+        // n (a b c), or LIGGGHTS' own choice ('*') for other methods
+        const std::array<std::string, 3> grid(processorGrid(casePath));
         const char* args[] =
         {
             "liggghts", "-log", resume ? "none" : "log.liggghts", "-echo", "none", "-screen", "none",
-            "-var", "cpm_resume", resumeFlag.c_str(), "-var", "cpm_restart_file", restartPath.c_str()
+            "-var", "cpm_resume", resumeFlag.c_str(), "-var", "cpm_restart_file", restartPath.c_str(),
+            "-var", "cpm_px", grid[0].c_str(), "-var", "cpm_py", grid[1].c_str(), "-var", "cpm_pz", grid[2].c_str()
         };
         int argc = sizeof(args)/sizeof(args[0]);
         lmp_ = new LAMMPS_NS::LAMMPS(argc, const_cast<char**>(args), MPI_COMM_WORLD);
@@ -179,6 +187,50 @@ public:
         Info<< " (log: log.liggghts)" << endl;
         const InLiggghts guard;
         lmp_->input->file(script.c_str());
+        checkProcessorGrid(grid);
+    }
+
+    //- system/decomposeParDict's simple n (a b c) as LIGGGHTS' processors
+    //  arguments; '*' where the method is another (or the run is serial)
+    static std::array<std::string, 3> processorGrid(const fileName& casePath)
+    {
+        std::array<std::string, 3> grid{{"*", "*", "*"}};
+        if (!Pstream::parRun()) return grid;
+        const fileName file(casePath/"system"/"decomposeParDict");
+        if (!isFile(file)) return grid;
+        IFstream is(file);
+        const dictionary dict(is);
+        if (dict.lookupOrDefault<word>("method", "") != "simple") return grid;
+        const dictionary& coeffs =
+            dict.found("coeffs") ? dict.subDict("coeffs") : dict.optionalSubDict("simpleCoeffs");
+        const Vector<label> n(coeffs.get<Vector<label>>("n"));
+        for (int d = 0; d < 3; ++d) grid[d] = std::to_string(n[d]);
+        return grid;
+    }
+
+    //- The gas's simple sub-domains and LIGGGHTS' must be the same boxes
+    //  (the halo exchange needs it); another method cannot be matched
+    void checkProcessorGrid(const std::array<std::string, 3>& wanted) const
+    {
+        const int* have = lmp_->comm->procgrid;
+        if (wanted[0] == "*")
+        {
+            if (Pstream::parRun())
+            {
+                Info<< "LIGGGHTS in-process: processor grid " << have[0] << " x " << have[1] << " x " << have[2]
+                    << " (LIGGGHTS' choice: the gas's decomposition is not 'simple')" << endl;
+            }
+            return;
+        }
+        const std::string got(std::to_string(have[0]) + " " + std::to_string(have[1]) + " " + std::to_string(have[2]));
+        if (got != wanted[0] + " " + wanted[1] + " " + wanted[2])
+        {
+            FatalErrorInFunction
+                << "LIGGGHTS' processor grid is " << got.c_str() << " but system/decomposeParDict splits the gas simple"
+                << " n (" << wanted[0].c_str() << " " << wanted[1].c_str() << " " << wanted[2].c_str() << "): the script"
+                << " must say 'processors ${cpm_px} ${cpm_py} ${cpm_pz}' (cpmFoam sets them; docs/cpmFoam.md,"
+                << " \"Parallel runs\")" << exit(FatalError);
+        }
     }
 
     ~liggghtsInProcess() override { delete lmp_; }
