@@ -331,20 +331,36 @@ if(TARGET cpmFoam)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/fault-errors.sh ${PROJECT_BINARY_DIR}/bin ${TEST_WORK}/coupled_error_faults)
   set_tests_properties(coupled_error_faults PROPERTIES LABELS "integration;errors" TIMEOUT 300)
 
+  # case_allrun_test(NAME CASE "ALLRUN ARGS" "CHECKS IN CFD/"): a copy of
+  # cases/CASE runs its own Allrun, then the checks run in its CFD/
+  set(_allrun_env "PATH=${PROJECT_BINARY_DIR}/bin:$PATH CFDCPM_CASES_COMMON=${PROJECT_SOURCE_DIR}/cases/common \
+    CFDCPM_SCRIPTS=${PROJECT_SOURCE_DIR}/scripts OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  function(case_allrun_test name case allrun_args checks)
+    set(_work ${TEST_WORK}/${name})
+    add_test(NAME ${name}
+      COMMAND bash -c "rm -rf ${_work} && mkdir -p ${TEST_WORK} && cp -r ${PROJECT_SOURCE_DIR}/cases/${case} ${_work} \
+        && cd ${_work} && export ${_allrun_env} && ./Allrun ${allrun_args} && cd CFD && ${checks}")
+    set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 300)
+  endfunction()
+
   # the main case, cases/goldschmidt, through its own Allrun for 10 coupling
   # steps in each mode (DEM: 200 steps of 1e-5 s): it starts, keeps every
   # particle, writes the pressure drop of every step, and ends
   foreach(mode cpm dem)
-    set(_work ${TEST_WORK}/goldschmidt_${mode})
-    add_test(NAME goldschmidt_main_case_${mode}
-      COMMAND bash -c "rm -rf ${_work} && mkdir -p ${TEST_WORK} && cp -r ${PROJECT_SOURCE_DIR}/cases/goldschmidt ${_work} && cd ${_work} \
-        && PATH=${PROJECT_BINARY_DIR}/bin:$PATH CFDCPM_CASES_COMMON=${PROJECT_SOURCE_DIR}/cases/common \
-           CFDCPM_SCRIPTS=${PROJECT_SOURCE_DIR}/scripts OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-           ./Allrun ${mode} --end 0.002 \
-        && cd CFD && grep -q '^End' log.cpmFoam && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat \
-        && test $(grep -vc '^#' postProcessing/pressureDrop.dat) -eq 10 \
-        && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam")
-    set_tests_properties(goldschmidt_main_case_${mode} PROPERTIES LABELS integration TIMEOUT 300)
+    case_allrun_test(goldschmidt_main_case_${mode} goldschmidt "${mode} --end 0.002"
+      "grep -q '^End' log.cpmFoam && ${CHECK_COUPLED} count postProcessing/pressureDrop.dat \
+       && test $(grep -vc '^#' postProcessing/pressureDrop.dat) -eq 10 \
+       && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam")
+  endforeach()
+
+  # cases/netl (spec Table 4) starts in both modes: 95,000 particles kept over
+  # 2 fluid steps (DEM: 40 steps of 1e-5 s), the front-wall probe written,
+  # and validation/netl.py reads the run
+  foreach(mode cpm dem)
+    case_allrun_test(netl_case_starts_${mode} netl "${mode} --end 0.0004"
+      "grep -q '^End' log.cpmFoam && grep -q 'particles 95000 (lost 0, outside the mesh 0)' log.cpmFoam \
+       && test -s postProcessing/frontWallVz.0.dat \
+       && ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/validation/netl.py . --window 0 0.0004 | grep -q 'bed weight / area 1104.4 Pa'")
   endforeach()
 
   # ... and its Allrun --resume: a second Allrun refuses the folder, --resume
@@ -352,8 +368,7 @@ if(TARGET cpmFoam)
   set(_work ${TEST_WORK}/goldschmidt_resume)
   add_test(NAME goldschmidt_allrun_resume
     COMMAND bash -c "rm -rf ${_work} && mkdir -p ${TEST_WORK} && cp -r ${PROJECT_SOURCE_DIR}/cases/goldschmidt ${_work} && cd ${_work} \
-      && export PATH=${PROJECT_BINARY_DIR}/bin:$PATH CFDCPM_CASES_COMMON=${PROJECT_SOURCE_DIR}/cases/common \
-         CFDCPM_SCRIPTS=${PROJECT_SOURCE_DIR}/scripts OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+      && export ${_allrun_env} \
       && sed -i 's/^writeInterval .*/writeInterval   0.002;/' CFD/system/controlDict \
       && ./Allrun cpm --end 0.002 && test -f CFD/restart/0.002.complete \
       && { if ./Allrun cpm --end 0.004 2> refused.txt; then echo 'a second Allrun ran'; exit 1; fi; } \

@@ -98,7 +98,9 @@ def main(argv=None):
 
     frames = readers.read_liggghts_frames(os.path.join(cfd, "post"), dt, *a.window)
     profiles = [bed.slab_solids_fraction(fr, Box, 0.015) for fr in frames]
-    height = bed.bed_height(np.mean([prof for prof, _ in profiles], axis=0), profiles[0][1])
+    height = None   # no dump in the window (every 0.5 s in CPM mode)
+    if profiles:
+        height = bed.bed_height(np.mean([prof for prof, _ in profiles], axis=0), profiles[0][1])
     vz, counts, samples = probe_velocity(cfd, dt, a.window)
     wall, span = readers.wall_per_simulated_second(os.path.join(cfd, "log.cpmFoam"), *a.window)
 
@@ -118,7 +120,7 @@ def main(argv=None):
     print(f"netl.py: window {a.window[0]}-{a.window[1]} s")
     print(f"  pressure drop {mean_dp:.1f} Pa, bed weight / area {WEIGHT_OVER_AREA:.1f} Pa "
           f"({100 * out['pressure_drop_relative']:+.1f}%)")
-    print(f"  bed height {out['bed_height']} m over {len(frames)} dumps")
+    print(f"  bed height {'-' if height is None else f'{height:.3f}'} m over {len(frames)} dumps")
     print("  v_z at z = 0.0762 m, front wall [m/s]: "
           + "  ".join(f"y={y:.3f}: {v if v is None else round(v, 3)}" for y, v in zip(BIN_CENTRES, out["probe_vz"]))
           + f"  ({samples} samples)")
