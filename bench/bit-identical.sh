@@ -57,7 +57,7 @@ if [ "$coupled" -eq 1 ]; then
   export CFDCPM_CASES_COMMON=$root/cases/common CFDCPM_SCRIPTS=$root/scripts
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   cp -r "$root/cases/goldschmidt" coupled
-  sed -i "s/^writeInterval .*/writeInterval   0.01;/" coupled/CFD/system/controlDict
+  sed -i "s/^writeInterval .*/writeInterval   50;/" coupled/CFD/system/controlDict   # 0.01 s
   (cd coupled && ./Allrun cpm --end 0.01 > ../log.coupled 2>&1) \
     || { echo "bit-identical.sh: the coupled run failed (log: $work/log.coupled)" >&2; exit 1; }
   h=$(cd coupled/CFD/0.01 && cat p U voidfraction Us Ksl | sha256sum | cut -c1-16)

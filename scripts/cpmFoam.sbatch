@@ -53,15 +53,16 @@ np=${SLURM_NTASKS:-1}
 tag=$(basename "$case_src"); [ $# -gt 0 ] && tag="$tag-$(IFS=_; echo "$*" | tr -c 'A-Za-z0-9_.\n-' '_')"
 run_dir=${CFDCPM_RUN_DIR:-$submit/runs/$tag}
 args=()
-if ls "$run_dir"/CFD/restart/*.complete > /dev/null 2>&1; then
-  # what a resume keeps of the arguments: the mode and the end time
+newest() { bash "$CFDCPM_ROOT/cases/common/resume-case.sh" --newest "$run_dir/CFD" 2>/dev/null || true; }
+if [ -d "$run_dir/CFD" ] && [ -n "$(newest)" ]; then
+  # what a resume keeps of the arguments: the mode and an --end (the
+  # stopped run's end time stays otherwise; --stress and --cells are its own)
   resume=(--resume)
   while [ $# -gt 0 ]; do
     case "$1" in
       cpm|dem) resume+=("$1"); shift ;;
-      --full) resume+=(--end 20); shift ;;
       --end) resume+=(--end "$2"); shift 2 ;;
-      --stress) shift 2 ;;
+      --stress|--np|--decompose) shift 2 ;;
       --cells) shift 4 ;;
       *) shift ;;
     esac
@@ -79,17 +80,17 @@ else
 fi
 
 cd "$run_dir"
-./Allrun "${args[@]}" --np "$np" &
-pid=$!
-trap 'kill -USR1 "$pid" 2>/dev/null' USR1 TERM   # Allrun passes it on: a restart pair, then stop
-while :; do   # a trapped signal ends wait early: wait again while the run writes and stops
-  status=0
-  wait "$pid" || status=$?
-  kill -0 "$pid" 2>/dev/null || break
-done
-[ "$status" = 0 ] || exit "$status"
 end=$(sed -n 's/^endTime *\([^;]*\);.*/\1/p' CFD/system/controlDict)
-reached=$(ls CFD/restart/*.complete 2>/dev/null | sed 's|.*/||; s|\.complete$||' | sort -g | tail -n 1)
+if [ "${args[0]:-}" = --resume ] && ! awk -v a="$(newest)" -v b="$end" 'BEGIN { exit !(a + 0 < b - 1e-9) }' \
+   && ! printf '%s\n' "${args[@]}" | grep -qx -- --end; then
+  echo "cpmFoam.sbatch: $run_dir is at its end time $end s already (pass --end T to extend it)"
+  exit 0
+fi
+# shellcheck source=../cases/common/run-lib.sh
+. "$CFDCPM_ROOT/cases/common/run-lib.sh"
+run_forwarding ./Allrun "${args[@]}" --np "$np"   # SIGUSR1 (the time limit) or SIGTERM: a restart pair, then stop
+end=$(sed -n 's/^endTime *\([^;]*\);.*/\1/p' CFD/system/controlDict)
+reached=$(newest)
 if [ -n "$reached" ] && awk -v a="$reached" -v b="$end" 'BEGIN { exit !(a + 0 < b - 1e-9) }'; then
   echo "cpmFoam.sbatch: stopped at t = $reached s of $end s; the same sbatch command resumes it"
   if [ "${CFDCPM_REQUEUE:-0}" = 1 ] && [ -n "${SLURM_JOB_ID:-}" ] && command -v scontrol > /dev/null; then

@@ -364,12 +364,13 @@ if(TARGET cpmFoam)
   endforeach()
 
   # ... and its Allrun --resume: a second Allrun refuses the folder, --resume
-  # continues from the pair at 0.002 s to 0.004 s (20 rows, none twice)
+  # continues from the pair at 0.002 s to 0.004 s (20 rows, none twice), and
+  # a --resume of the finished run says so
   set(_work ${TEST_WORK}/goldschmidt_resume)
   add_test(NAME goldschmidt_allrun_resume
     COMMAND bash -c "rm -rf ${_work} && mkdir -p ${TEST_WORK} && cp -r ${PROJECT_SOURCE_DIR}/cases/goldschmidt ${_work} && cd ${_work} \
       && export ${_allrun_env} \
-      && sed -i 's/^writeInterval .*/writeInterval   0.002;/' CFD/system/controlDict \
+      && sed -i 's/^writeInterval .*/writeInterval   10;/' CFD/system/controlDict \
       && ./Allrun cpm --end 0.002 && test -f CFD/restart/0.002.complete \
       && { if ./Allrun cpm --end 0.004 2> refused.txt; then echo 'a second Allrun ran'; exit 1; fi; } \
       && grep -q 'continue them with --resume' refused.txt \
@@ -377,7 +378,8 @@ if(TARGET cpmFoam)
       && cd CFD && grep -q 'resuming at t = 0.002 s' log.cpmFoam && grep -q '^End' log.cpmFoam \
       && test $(grep -vc '^#' postProcessing/pressureDrop.dat) -eq 20 \
       && test $(grep -v '^#' postProcessing/pressureDrop.dat | cut -d' ' -f1 | sort -u | wc -l) -eq 20 \
-      && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam")
+      && grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam \
+      && cd .. && ./Allrun --resume | tee again.txt && grep -q 'at its end time 0.004 s already' again.txt")
   set_tests_properties(goldschmidt_allrun_resume PROPERTIES LABELS integration TIMEOUT 300)
 
   # the Slurm template, run by hand with Slurm's variables: a copy of the

@@ -46,7 +46,9 @@ class Box:
 
 def probe_rows(cfd):
     """{step: [sum vz, count] * 5} over every frontWallVz.*.dat, each step once."""
-    files = sorted(glob.glob(os.path.join(cfd, "postProcessing", "frontWallVz.*.dat")))
+    # by start step (a resumed run's file replaces the rows it repeats)
+    files = sorted(glob.glob(os.path.join(cfd, "postProcessing", "frontWallVz.*.dat")),
+                   key=lambda p: int(os.path.basename(p).split(".")[1]))
     if not files:
         raise ValidationInputError(f"{cfd}/postProcessing: no frontWallVz.<step>.dat (cases/netl's scripts write it)")
     rows = {}

@@ -59,6 +59,10 @@ if [ "$resume" = 1 ]; then
   from=$(bash "$common/resume-case.sh" .)
   [ -z "$end" ] || sed -i "s/^endTime .*/endTime         $end;/" system/controlDict
   end=$(sed -n 's/^endTime *\([^;]*\);.*/\1/p' system/controlDict)
+  if ! awk -v a="$from" -v b="$end" 'BEGIN { exit !(a + 0 < b - 1e-9) }'; then
+    echo "$name: the run is at its end time $end s already; --end T extends it"
+    exit 0
+  fi
   echo "$name: resuming the $mode run at t = $from s, to $end s, $np rank(s); progress in $here/CFD/log.cpmFoam"
 else
   # a new run here would mix its results with the old ones: refuse, and
@@ -88,23 +92,23 @@ if [ "$resume" = 0 ]; then
   echo "$name: $mode mode${stress:+ ($stress)}, $end s simulated, $np rank(s)${cells:+, cells $cells}; progress in $here/CFD/log.cpmFoam"
 fi
 resume_flag=(); [ "$resume" = 1 ] && resume_flag=(--resume)
-bash "$common/run-app.sh" "${resume_flag[@]}" "${decompose[@]}" "$np" cpmFoam &
-pid=$!
-trap 'kill -USR1 "$pid" 2>/dev/null' TERM USR1   # run-app.sh passes it on: cpmFoam writes a restart pair and stops
-# progress: the solver's coupling log line (time, steps/s, ETA, particles)
+# progress: the solver's coupling log line (time, steps/s, ETA, particles);
+# a SIGTERM or SIGUSR1 reaches cpmFoam as SIGUSR1 (run-lib.sh): it writes a
+# restart pair and stops
 last=""
-while kill -0 "$pid" 2>/dev/null; do
-  sleep 2
-  line=$(grep "cpmFoam: t =" log.cpmFoam | tail -n 1 || true)
+progress() {
+  local line
+  line=$(grep "cpmFoam: t =" log.cpmFoam 2>/dev/null | tail -n 1 || true)
   if [ -n "$line" ] && [ "$line" != "$last" ]; then echo "$line"; last=$line; fi
-done
-while :; do   # a trapped signal ends wait early: wait again while the run writes and stops
-  status=0
-  wait "$pid" || status=$?
-  kill -0 "$pid" 2>/dev/null || break
-done
+}
+# shellcheck source=run-lib.sh
+. "$common/run-lib.sh"
+status=0
+run_forwarding --every 2 progress bash "$common/run-app.sh" "${resume_flag[@]}" "${decompose[@]}" "$np" cpmFoam \
+  || status=$?
+progress
 [ "$status" = 0 ] || { echo "$name: cpmFoam failed:"; tail -n 40 log.cpmFoam; exit 1; }
-reached=$(ls restart/*.complete 2>/dev/null | sed 's|restart/||; s|\.complete$||' | sort -g | tail -n 1)
+reached=$(bash "$common/resume-case.sh" --newest . 2>/dev/null || true)
 if [ -n "$reached" ] && awk -v a="$reached" -v b="$end" 'BEGIN { exit !(a + 0 < b - 1e-9) }'; then
   echo "$name: stopped at t = $reached s, before the end time $end s (signal); continue with ./Allrun --resume"
 fi

@@ -2,6 +2,7 @@
 # Makes a cpmFoam case ready to resume from its newest complete restart pair
 # (docs/cpmFoam.md, "Restart") and prints that time.
 #   cases/common/resume-case.sh CFD_DIR
+#   cases/common/resume-case.sh --newest CFD_DIR   (only prints that time)
 # A pair is complete when CFD/restart/<t>.complete exists (cpmFoam writes it
 # last), with restart/<t>.liggghts and the gas fields' time folder <t> (or
 # processorN/<t> for every N). Whatever a stopped run wrote after that time
@@ -9,6 +10,8 @@
 # resumed run writes it again. system/controlDict gets startFrom startTime
 # and startTime <t>.
 set -euo pipefail
+only_print=0
+[ "${1:-}" = --newest ] && { only_print=1; shift; }
 cfd=$1
 cd "$cfd"
 later() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 > b + 0) }'; }
@@ -32,6 +35,7 @@ if [ -z "$best" ]; then
        "the time folder <t>): nothing to resume; start a new run instead" >&2
   exit 1
 fi
+if [ "$only_print" = 1 ]; then echo "$best"; exit 0; fi
 for d in [0-9]* processor*/[0-9]*; do
   [ -d "$d" ] || continue
   t=$(basename "$d")

@@ -85,22 +85,16 @@ if [ "$np" -gt 1 ] && [ "$resume" = 0 ]; then
     decomposePar -force > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
   fi
 fi
-# The application runs in the background, so that this script can pass a
-# SIGTERM or SIGUSR1 on as SIGUSR1 (the controlDicts' stopAtWriteNowSignal:
-# mpirun kills its ranks on SIGTERM but forwards SIGUSR1) and wait for the
-# run to write its restart pair and stop.
-child=""
-trap '[ -n "$child" ] && kill -USR1 "$child" 2>/dev/null' TERM USR1
+# The application runs in the background (run-lib.sh): a SIGTERM or SIGUSR1
+# to this script reaches it as SIGUSR1, and the script waits for the run to
+# write its restart pair and stop.
+# shellcheck source=run-lib.sh
+. "$(dirname "${BASH_SOURCE[0]}")/run-lib.sh"
+status=0
 if [ "$np" -gt 1 ]; then
   # shellcheck disable=SC2086
-  mpirun -np "$np" ${CFDCPM_MPIRUN_ARGS:-} "${pass[@]}" "$app" -parallel "$@" >> "$log" 2>&1 &
+  run_forwarding mpirun -np "$np" ${CFDCPM_MPIRUN_ARGS:-} "${pass[@]}" "$app" -parallel "$@" >> "$log" 2>&1 || status=$?
 else
-  "$app" "$@" >> "$log" 2>&1 &
+  run_forwarding "$app" "$@" >> "$log" 2>&1 || status=$?
 fi
-child=$!
-while :; do   # a trapped signal ends wait early: wait again while the run writes and stops
-  status=0
-  wait "$child" || status=$?
-  kill -0 "$child" 2>/dev/null || break
-done
 exit "$status"

@@ -20,7 +20,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 common=$(cd "$here/../../cases/common" && pwd)
 mode=cpm
 for kv in "$@"; do [ "${kv%%=*}" = mode ] && mode=${kv#*=}; done
-edits=("edit=CFD/system/controlDict:s/^writeInterval .*/writeInterval $w;/"
+# pairs every W seconds: the cases count writes in time steps (writeControl timeStep)
+dt=$(sed -n 's/^deltaT *\([^;]*\);.*/\1/p' "$src/CFD/system/controlDict")
+every=$(awk -v w="$w" -v dt="$dt" 'BEGIN { printf "%d", w / dt + 0.5 }')
+edits=("edit=CFD/system/controlDict:s/^writeControl .*/writeControl timeStep;/"
+       "edit=CFD/system/controlDict:s/^writeInterval .*/writeInterval $every;/"
        "edit=CFD/system/controlDict:s/^writeFormat .*/writeFormat binary;/"
        "edit=DEM/in.liggghts_$mode:\$a dump restartcheck all custom $dump dump_*.txt id x y z vx vy vz"
        "edit=DEM/in.liggghts_$mode:\$a dump_modify restartcheck sort id")
@@ -65,5 +69,10 @@ echo "resuming from t = $from s"
 if [ "$how" = kill ] && [ "$from" != "$t1" ]; then echo "the kill came after the next write ($from)"; exit 1; fi
 sed -i "s/^endTime .*/endTime         $t2;/" system/controlDict
 bash "$common/run-app.sh" --resume "$np" cpmFoam || { tail -n 30 log.cpmFoam; exit 1; }
-dt=$(sed -n 's/^deltaT *\([^;]*\);.*/\1/p' system/controlDict)
+if [ "$how" = term ]; then   # the write schedule goes on from step 0, not from the signal's time
+  next=$(awk -v a="$t1" -v b="$w" 'BEGIN { printf "%.10g", a + b }')
+  [ -d "$next" ] || [ -d "processor0/$next" ] \
+    || { echo "no time folder $next after the resume: the write schedule moved"; ls . processor0 2>/dev/null; exit 1; }
+  echo "the resumed run wrote $next, on the schedule of the stopped one"
+fi
 python3 "$here/check_restart.py" "$work/ref" "$work/run" --time "$t2" --dt "$dt" --particles "$particles" "${identical[@]}"

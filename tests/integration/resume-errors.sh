@@ -4,7 +4,8 @@
 # 1. a script that creates its particles instead of reading the restart;
 # 2. a start time whose pair has no .complete marker (half written);
 # 3. resume-case.sh on a case with no complete pair;
-# 4. run-app.sh --resume on another rank count than the stopped run's.
+# 4. run-app.sh --resume on another rank count than the stopped run's;
+# and a resume from an older pair removes the newer ones.
 set -uo pipefail
 bin=$(cd "$1" && pwd); work=$2
 here=$(cd "$(dirname "$0")" && pwd)
@@ -26,6 +27,17 @@ bash "$here/run-coupled-case.sh" "$bin" "$cases/settling" "$work/case" 1 endTime
   || { tail -n 20 "$work/first.out"; exit 1; }
 cd "$work/case/CFD"
 [ -f restart/0.002.complete ] && [ -f restart/0.002.liggghts ] || { echo "no restart pair at 0.002"; ls restart; exit 1; }
+
+# an older pair resumed by hand: the newer pair of the abandoned run goes
+# (its marker would otherwise still say complete while this run rewrites it)
+cp -r "$work/case" "$work/older" && ( cd "$work/older/CFD" \
+  && sed -i 's/^startTime .*/startTime 0.001;/; s/^endTime .*/endTime 0.003;/' system/controlDict \
+  && bash "$common/run-app.sh" --resume 1 cpmFoam > /dev/null 2>&1 || true )
+if [ -e "$work/older/CFD/restart/0.002.complete" ] || ! grep -q "later than the resumed time" "$work/older/CFD/log.cpmFoam"; then
+  echo "FAILED older_pair: the later pair was not removed"; failed=1
+else
+  echo "ok older_pair"
+fi
 
 expect script_ignores_restart "must read" \
   bash -c "bash '$common/resume-case.sh' . && sed -i 's/^endTime .*/endTime 0.003;/' system/controlDict \

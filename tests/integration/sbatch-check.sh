@@ -3,7 +3,8 @@
 # hand (no Slurm here): job 1 runs a copy of the case and gets SIGUSR1 (what
 # `#SBATCH --signal=B:USR1@300` sends before the time limit) halfway; it
 # writes a restart pair and stops. Job 2, the same command, resumes the copy
-# and reaches the end time. The source folder is never written to.
+# and reaches the end time; job 3 finds it finished. The source folder is
+# never written to.
 #   sbatch-check.sh PROJECT_ROOT BIN_DIR WORK NP
 set -euo pipefail
 root=$(cd "$1" && pwd); bin=$(cd "$2" && pwd); work=$3; np=$4
@@ -35,4 +36,9 @@ test "$(grep -vc '^#' postProcessing/pressureDrop.dat)" -eq 50
 test "$(grep -v '^#' postProcessing/pressureDrop.dat | cut -d' ' -f1 | sort -u | wc -l)" -eq 50
 grep -q 'particles 24750 (lost 0, outside the mesh 0)' log.cpmFoam
 diff -r "$work/src" "$work/src.orig" > /dev/null || { echo "the source case was written to"; exit 1; }
+cd "$work"
+SLURM_JOB_ID=1003 bash "$root/scripts/cpmFoam.sbatch" src cpm --end 0.01 > job3.out 2>&1 \
+  || { echo "job 3 failed"; cat job3.out; exit 1; }
+grep -q "is at its end time 0.01 s already" job3.out || { echo "job 3 did not see the finished run"; cat job3.out; exit 1; }
+cd "$run/CFD"
 echo "sbatch-check.sh: OK (job 1 stopped at $(ls restart | sed -n 's/\.complete$//p' | sort -g | head -n 1) s, job 2 resumed to 0.01 s)"

@@ -188,10 +188,21 @@ int main(int argc, char *argv[])
         }
         // the end time is a restart pair too, off the write schedule or not,
         // so that a finished run can be extended (Allrun --resume --end T)
-        if (!runTime.writeTime())
+        // (not when no step ran: a resumed run already at its end time)
+        if (runTime.timeIndex() != runTime.startTimeIndex() && !runTime.writeTime())
         {
-            runTime.writeNow();
+            if (!runTime.writeNow())
+            {
+                FatalErrorInFunction
+                    << "the gas fields of the end time " << runTime.timeName() << " s could not be written"
+                    << " (a full disk?): no restart pair at that time" << exit(FatalError);
+            }
             cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
+        }
+        if (runTime.timeIndex() == runTime.startTimeIndex())
+        {
+            Info<< "cpmFoam: the run starts at its end time " << runTime.timeName() << " s: nothing to do"
+                << " (a longer endTime extends it)" << endl;
         }
         cloud.log(runTime, true);   // the final numbers, whatever the interval
         cloud.finish();             // LIGGGHTS' last thermo row

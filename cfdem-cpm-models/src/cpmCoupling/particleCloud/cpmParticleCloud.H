@@ -79,7 +79,7 @@ private:
     void checkCpmGridIsMesh() const;
     void checkGasFinite() const;
     void checkParticlesFinite();
-    [[noreturn]] void stopWithFieldsWritten(const std::string& what) const;
+    void stopWithFieldsWritten(const std::string& what) const;
     void pushToParticles(const volVectorField& U, const volVectorField& gradp, const volScalarField& voidfraction);
     void mapToGrid
     (

@@ -12,6 +12,7 @@
 #include <mpi.h>
 #include <sys/statvfs.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -74,6 +75,13 @@ Foam::cpmRestart::cpmRestart(const Time& runTime, const dictionary& couplingDict
     }
     if (Pstream::master()) mkDir(dir_);
     if (!resuming_) return;
+    if (Pstream::master()) removeLaterThan(runTime);
+    const word control(runTime.controlDict().get<word>("writeControl"));
+    if (control == "runTime" || control == "adjustableRunTime")
+    {
+        Info<< "cpmRestart: writeControl " << control << " counts the write times from the resumed time "
+            << runTime.timeName() << " s; writeControl timeStep keeps the run's schedule across resumes" << endl;
+    }
 
     const fileName marker(dir_/runTime.timeName() + completeSuffix);
     if (!isFile(marker))
@@ -168,13 +176,18 @@ void Foam::cpmRestart::write(const Time& runTime, dataExchangeModel& exchange, d
         Info<< "cpmFoam: no particles left: no restart pair at t = " << runTime.timeName() << " s" << endl;
         return;
     }
+    const auto start = std::chrono::steady_clock::now();
     const fileName base(dir_/runTime.timeName());
+    if (Pstream::master()) rm(base + completeSuffix);   // a pair of this time is rewritten: not complete meanwhile
     exchange.writeRestart(base + particleSuffix);
     // every rank's fields and particles are written once all ranks are here
     MPI_Barrier(MPI_COMM_WORLD);
     if (Pstream::master())
     {
-        if (fileSize(base + particleSuffix) <= 0)
+        // LIGGGHTS' write_restart does not check its writes: a file cut
+        // short by a full disk shows as no room left after it
+        const double room = freeBytes(dir_);
+        if (fileSize(base + particleSuffix) <= 0 || (room >= 0 && room < 1e6))
         {
             FatalErrorInFunction
                 << "the particles' restart " << base + particleSuffix << " was not written (a full disk?):"
@@ -203,6 +216,29 @@ void Foam::cpmRestart::write(const Time& runTime, dataExchangeModel& exchange, d
             FatalErrorInFunction << "cannot rename " << part << " to " << base + completeSuffix << exit(FatalError);
         }
         prune();
+        Info<< "cpmFoam: restart pair at t = " << runTime.timeName() << " s: particles "
+            << fileSize(base + particleSuffix)/1e6 << " MB in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s" << endl;
+    }
+}
+
+
+// An older pair resumed: the abandoned run's later pairs are no longer this
+// run's, and its writes at those times would overwrite their fields under
+// a marker that still said complete.
+void Foam::cpmRestart::removeLaterThan(const Time& runTime) const
+{
+    for (const fileName& f : readDir(dir_, fileName::FILE))
+    {
+        const std::string name(f);
+        const std::string::size_type dot = name.rfind('.');
+        scalar t;
+        if (dot != std::string::npos && readScalar(word(name.substr(0, dot)), t)
+            && t > runTime.value() + 0.5*runTime.deltaTValue())
+        {
+            Info<< "cpmRestart: removing " << dir_/f << " (later than the resumed time)" << endl;
+            rm(dir_/f);
+        }
     }
 }
 

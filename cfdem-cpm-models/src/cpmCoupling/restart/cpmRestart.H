@@ -38,6 +38,7 @@ class cpmRestart
     double particles_, initialParticles_;
 
     void prune() const;
+    void removeLaterThan(const Time& runTime) const;
 
 public:
     cpmRestart(const Time& runTime, const dictionary& couplingDict);

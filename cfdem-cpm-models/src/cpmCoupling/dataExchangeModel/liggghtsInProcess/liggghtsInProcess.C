@@ -52,6 +52,7 @@ namespace
 // in log.liggghts only: this exit handler repeats it in cpmFoam's output,
 // where the user looks. Armed while LIGGGHTS runs (InLiggghts), rank 0 only.
 std::string liggghtsLogToReport;
+std::streamoff liggghtsLogStart = 0;   // a resumed run appends: older errors are not this run's
 bool insideLiggghts = false;
 
 struct InLiggghts
@@ -64,6 +65,7 @@ void reportLiggghtsError()
 {
     if (!insideLiggghts || liggghtsLogToReport.empty()) return;
     std::ifstream log(liggghtsLogToReport);
+    log.seekg(liggghtsLogStart);
     std::string line, error;
     while (std::getline(log, line))
     {
@@ -176,6 +178,7 @@ public:
         {
             static const bool registered = std::atexit(reportLiggghtsError) == 0;
             if (registered) liggghtsLogToReport = cwd()/"log.liggghts";
+            liggghtsLogStart = std::streamoff(std::max(off_t(0), fileSize(liggghtsLogToReport)));
         }
         if (resume)
         {
