@@ -75,4 +75,6 @@ if [ "$how" = term ]; then   # the write schedule goes on from step 0, not from 
     || { echo "no time folder $next after the resume: the write schedule moved"; ls . processor0 2>/dev/null; exit 1; }
   echo "the resumed run wrote $next, on the schedule of the stopped one"
 fi
+kept=$(find restart -name '*.complete' | wc -l)   # keepRestarts 2 (the default): the newest two pairs
+[ "$kept" -le 2 ] || { echo "restart/ keeps $kept pairs, not the newest 2"; ls restart; exit 1; }
 python3 "$here/check_restart.py" "$work/ref" "$work/run" --time "$t2" --dt "$dt" --particles "$particles" "${identical[@]}"
