@@ -14,8 +14,17 @@ run_forwarding() {
   trap "kill -USR1 $child 2>/dev/null || true" TERM USR1
   local status=0
   while kill -0 "$child" 2>/dev/null; do
-    if [ "$every" != 0 ]; then sleep "$every" || true; "$hook" || true
-    else wait "$child" 2>/dev/null || true; fi   # a trapped signal ends wait early
+    if [ "$every" != 0 ]; then
+      # a sleep in the background: wait returns at once on a trapped signal
+      # (a foreground sleep would hold the signal back until it ends)
+      sleep "$every" &
+      local nap=$!
+      wait "$nap" 2>/dev/null || true
+      kill "$nap" 2>/dev/null || true
+      "$hook" || true
+    else
+      wait "$child" 2>/dev/null || true   # a trapped signal ends wait early
+    fi
   done
   wait "$child" || status=$?   # bash keeps the status of a child it has reaped
   trap - TERM USR1
