@@ -284,11 +284,15 @@ def read_clock_times(log, which="ClockTime"):
 
 def wall_per_simulated_second(log, t_from, t_to, which="ClockTime"):
     """Wall (or CPU, which="ExecutionTime") seconds per simulated second
-    between the steps nearest t_from and t_to."""
+    between the steps nearest t_from and t_to. A resumed run appends to its
+    log with the clock from 0 again: such a step counts its own clock (the
+    resumed process's start-up and first step) instead of a difference."""
     t, clock = read_clock_times(log, which)
     i, j = np.searchsorted(t, t_from), np.searchsorted(t, t_to, side="right") - 1
     i = min(max(i, 0), len(t) - 1)
     j = min(max(j, 0), len(t) - 1)
     if t[j] <= t[i]:
         return float("nan"), (float(t[i]), float(t[j]))
-    return float((clock[j] - clock[i]) / (t[j] - t[i])), (float(t[i]), float(t[j]))
+    step = np.diff(clock[i:j + 1])
+    step = np.where(step < 0, clock[i + 1:j + 1], step)
+    return float(step.sum() / (t[j] - t[i])), (float(t[i]), float(t[j]))

@@ -135,6 +135,18 @@ boundaryField
         self.assertAlmostEqual(a, 0.2)
         self.assertAlmostEqual(b, 0.8)
 
+    def test_clock_times_of_a_resumed_run(self):
+        # stopped after t = 0.5 (clock 155 s), resumed: its clock starts again
+        # (1 s of start-up and 31 s for the step to 0.6)
+        log = os.path.join(self.dir, "log")
+        lines = []
+        for k in range(11):
+            clock = k * 31 if k <= 5 else 1 + (k - 5) * 31
+            lines += [f"Time = {k * 0.1:g}", "", f"ExecutionTime = {clock} s  ClockTime = {clock} s", ""]
+        write(log, "\n".join(lines))
+        rate, _ = readers.wall_per_simulated_second(log, 0.2, 0.8)
+        self.assertAlmostEqual(rate, (6 * 31 + 1) / 0.6)
+
 
 def fake_metrics(height=0.2, std=0.02, d=0.03, dp=2230.0, eps_max=0.63):
     z = (np.arange(90) + 0.5) * 0.005
