@@ -132,6 +132,19 @@ int main(int argc, char *argv[])
         volVectorField gradp("gradp", fvc::grad(p));
         pressureGradient(gradp);
 
+        // After the gas fields of a write time (written: whether they were):
+        // the particles' half of the restart pair (docs/cpmFoam.md, "Restart")
+        const auto completeRestartPair = [&](bool written)
+        {
+            if (!written)
+            {
+                FatalErrorInFunction
+                    << "the gas fields of t = " << runTime.timeName() << " s could not be written (a full"
+                    << " disk?): no restart pair at that time" << exit(FatalError);
+            }
+            cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
+        };
+
         Info<< "\nStarting time loop\n" << endl;
         while (runTime.loop())
         {
@@ -174,16 +187,7 @@ int main(int argc, char *argv[])
             cloud.log(runTime);
             cpmFaultReport::setPhase("writing the results");
             const bool written = runTime.write();
-            if (runTime.writeTime())
-            {
-                if (!written)
-                {
-                    FatalErrorInFunction
-                        << "the gas fields of t = " << runTime.timeName() << " s could not be written (a full"
-                        << " disk?): no restart pair at that time" << exit(FatalError);
-                }
-                cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
-            }
+            if (runTime.writeTime()) completeRestartPair(written);
             runTime.printExecutionTime(Info);
         }
         // the end time is a restart pair too, off the write schedule or not,
@@ -191,13 +195,7 @@ int main(int argc, char *argv[])
         // (not when no step ran: a resumed run already at its end time)
         if (runTime.timeIndex() != runTime.startTimeIndex() && !runTime.writeTime())
         {
-            if (!runTime.writeNow())
-            {
-                FatalErrorInFunction
-                    << "the gas fields of the end time " << runTime.timeName() << " s could not be written"
-                    << " (a full disk?): no restart pair at that time" << exit(FatalError);
-            }
-            cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
+            completeRestartPair(runTime.writeNow());
         }
         if (runTime.timeIndex() == runTime.startTimeIndex())
         {

@@ -46,6 +46,17 @@ bool canWriteIn(const Foam::fileName& dir)
     return ok;
 }
 
+// A restart folder's entry "<time name><.ext>": true, with the time, its
+// name and the extension, when the part before the last '.' reads as a time
+bool timeOfEntry(const std::string& entry, Foam::scalar& t, Foam::word& timeName, std::string& ext)
+{
+    const std::string::size_type dot = entry.rfind('.');
+    if (dot == std::string::npos) return false;
+    timeName = Foam::word(entry.substr(0, dot));
+    ext = entry.substr(dot);
+    return Foam::readScalar(timeName, t);
+}
+
 // free bytes on the disk holding dir; CFDCPM_TEST_FREE_BYTES stands in for
 // it in the tests (a full disk cannot be made without privileges)
 double freeBytes(const Foam::fileName& dir)
@@ -230,11 +241,10 @@ void Foam::cpmRestart::removeLaterThan(const Time& runTime) const
 {
     for (const fileName& f : readDir(dir_, fileName::FILE))
     {
-        const std::string name(f);
-        const std::string::size_type dot = name.rfind('.');
         scalar t;
-        if (dot != std::string::npos && readScalar(word(name.substr(0, dot)), t)
-            && t > runTime.value() + 0.5*runTime.deltaTValue())
+        word timeName;
+        std::string ext;
+        if (timeOfEntry(f, t, timeName, ext) && t > runTime.value() + 0.5*runTime.deltaTValue())
         {
             Info<< "cpmRestart: removing " << dir_/f << " (later than the resumed time)" << endl;
             rm(dir_/f);
@@ -251,15 +261,10 @@ void Foam::cpmRestart::prune() const
     std::vector<std::pair<scalar, word>> pairs;
     for (const fileName& f : readDir(dir_, fileName::FILE))
     {
-        const std::string name(f);
-        const std::string suffix(completeSuffix);
-        if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-        {
-            continue;
-        }
-        const word timeName(name.substr(0, name.size() - suffix.size()));
         scalar t;
-        if (readScalar(timeName, t)) pairs.emplace_back(t, timeName);
+        word timeName;
+        std::string ext;
+        if (timeOfEntry(f, t, timeName, ext) && ext == completeSuffix) pairs.emplace_back(t, timeName);
     }
     std::sort(pairs.begin(), pairs.end());
     for (std::size_t k = 0; k + keep_ < pairs.size(); ++k)
