@@ -65,8 +65,8 @@ def cpm_split(log, t0, t1):
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on \d+ procs(?: \([^)]*\))? for (\d+) steps with (\d+) atoms")
 PHASES = re.compile(r"^dry-bed phases: (.*)$")
-MEMORY = re.compile(r"fix cpm: memory [0-9.]+ MiB on rank 0 \(([0-9.]+) bytes per local particle, ([0-9.]+) per grid cell, "
-                    r"(\d+) cells\)")
+MEMORY = re.compile(r"fix cpm: memory [0-9.]+ MiB on rank 0 \(([0-9.]+) bytes per local particle, ([0-9.]+) per window cell, "
+                    r"(\d+) of the grid's \d+ cells in its window\)")
 DRY_PHASES = ["kick drift walls", "cell sums", "cell fields", "kick collision walls"]
 
 

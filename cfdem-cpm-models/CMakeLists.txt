@@ -16,7 +16,7 @@ list(REMOVE_DUPLICATES _coupling_include_dirs)
 set_source_files_properties(${CPM_COUPLING_SOURCES} PROPERTIES LANGUAGE CXX)
 add_library(cpmCoupling SHARED ${CPM_COUPLING_SOURCES})
 target_include_directories(cpmCoupling PUBLIC ${_coupling_include_dirs})
-target_link_libraries(cpmCoupling PUBLIC OpenFOAM::finiteVolume liggghts::liggghts cpm::core MPI::MPI_CXX)
+target_link_libraries(cpmCoupling PUBLIC OpenFOAM::finiteVolume liggghts::liggghts cpm::core cpm::halo_mpi MPI::MPI_CXX)
 target_compile_options(cpmCoupling PRIVATE -Wno-register)
 set_target_properties(cpmCoupling PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib"
                       BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")

@@ -12,7 +12,8 @@ add_library(cpm_core STATIC
   src/walls.cpp
   src/integrator.cpp
   src/stepper.cpp
-  src/names.cpp)
+  src/names.cpp
+  src/halo.cpp)
 add_library(cpm::core ALIAS cpm_core)
 target_include_directories(cpm_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -26,6 +27,13 @@ set_target_properties(cpm_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(cpm_core PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+
+# The halo messages (docs/parallel.md): header-only and MPI's, so outside
+# cpm_core; fix cpm and the coupling include it with their own MPI.
+add_library(cpm_halo_mpi INTERFACE)
+add_library(cpm::halo_mpi ALIAS cpm_halo_mpi)
+target_include_directories(cpm_halo_mpi INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mpi/include>)
+target_link_libraries(cpm_halo_mpi INTERFACE cpm::core)
 
 if(CFDCPM_BUILD_TESTS)
   add_subdirectory(tests)

@@ -69,7 +69,8 @@ find_package(ZLIB REQUIRED)
 
 # ---- our styles ----------------------------------------------------------
 set(CPM_STYLE_SOURCES
-    src/fix_cpm.cpp)
+    src/fix_cpm.cpp
+    src/fix_cpm_halo.cpp)   # MPI, no LIGGGHTS headers
 set(CPM_STYLE_SUPPORT_SOURCES   # no LIGGGHTS headers: also unit-tested alone
     src/fix_cpm_options.cpp
     src/fix_cpm_stepper_options.cpp
@@ -132,7 +133,7 @@ target_compile_options(liggghts_shared PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wno-re
 target_include_directories(liggghts_shared BEFORE PUBLIC "${_gen}")
 target_include_directories(liggghts_shared PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${LIGGGHTS_SRC}")
 target_link_libraries(liggghts_shared
-  PRIVATE "-Wl,--whole-archive" liggghts_core "-Wl,--no-whole-archive" cpm_fix_options
+  PRIVATE "-Wl,--whole-archive" liggghts_core "-Wl,--no-whole-archive" cpm_fix_options cpm::halo_mpi
   PUBLIC MPI::MPI_CXX ${_vtk_targets} JPEG::JPEG ZLIB::ZLIB)
 add_library(liggghts::liggghts ALIAS liggghts_shared)
 

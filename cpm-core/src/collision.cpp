@@ -130,7 +130,8 @@ LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity,
   return out;
 }
 
-std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells) {
+std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells,
+                             const CellBox* counted) {
   if (!(maxDiffusionNumber > 0.0)) return 0;
   double inverseSquares = 0.0;
   for (int a = 0; a < 3; ++a) inverseSquares += 1.0 / (grid.spacing(a) * grid.spacing(a));
@@ -143,6 +144,10 @@ std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNum
     const double scale = cap / coefficient;
     for (int k = 0; k < 9; ++k) cells.viscousStress[9 * c + k] *= scale;
     cells.viscousCoefficient[c] = cap;
+    if (counted) {
+      const auto ijk = grid.ijk(c);
+      if (!counted->contains(ijk[0], ijk[1], ijk[2])) continue;
+    }
     ++capped;
   }
   return capped;
@@ -173,7 +178,7 @@ inline double stickLimited(double force, double massLo, double massHi, double uL
 }  // namespace
 
 std::size_t viscousCellForces(const Grid& grid, const double* tau, const double* epsS, WallFaceStress wall,
-                              double* force, const StickLimit* stick) {
+                              double* force, const StickLimit* stick, const CellBox* counted) {
   const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
   const std::size_t stride[3] = {1, std::size_t(n[0]), std::size_t(n[0]) * n[1]};
   const double area[3] = {grid.faceArea(0), grid.faceArea(1), grid.faceArea(2)};
@@ -200,6 +205,7 @@ std::size_t viscousCellForces(const Grid& grid, const double* tau, const double*
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i, ++c) {
         const int ijk[3] = {i, j, k};
+        const bool countHere = !counted || counted->contains(i, j, k);   // a face counts with its low cell
         Vec3 f = Vec3::Zero();
         for (int a = 0; a < 3; ++a) {
           const bool lowWall = ijk[a] == 0, highWall = ijk[a] == n[a] - 1;
@@ -207,7 +213,7 @@ std::size_t viscousCellForces(const Grid& grid, const double* tau, const double*
             // eq. 28: tau_f . S_f with S_f = +A e_a on the high face, -A e_a on the low face;
             // a wall face carries the cell's own stress (AdjacentCell) or none (Zero)
             const double wallValue = adjacentWall ? tau[9 * c + 3 * b + a] : 0.0;
-            const double high = highWall ? wallValue : faceStress(c, c + stride[a], a, b, true);
+            const double high = highWall ? wallValue : faceStress(c, c + stride[a], a, b, countHere);
             const double low = lowWall ? wallValue : faceStress(c - stride[a], c, a, b, false);
             f[b] += area[a] * (high - low);
           }

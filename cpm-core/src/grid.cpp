@@ -23,6 +23,32 @@ Grid::Grid(const std::array<double, 3>& lo, const std::array<double, 3>& hi, con
   for (int a = 0; a < 3; ++a) faceCount_[a] = numCells_ / n_[a] * (n_[a] + 1);
 }
 
+CellBox intersection(const CellBox& a, const CellBox& b) {
+  CellBox c;
+  for (int d = 0; d < 3; ++d) {
+    c.lo[d] = std::max(a.lo[d], b.lo[d]);
+    c.hi[d] = std::max(c.lo[d], std::min(a.hi[d], b.hi[d]));
+  }
+  return c;
+}
+
+Grid Grid::window(const CellBox& box) const {
+  for (int a = 0; a < 3; ++a)
+    if (box.lo[a] < 0 || box.hi[a] > n_[a] || box.hi[a] <= box.lo[a])
+      throw std::invalid_argument("cpm::Grid::window: the box is empty or reaches outside the grid");
+  Grid w;
+  w.h_ = h_;
+  w.invH_ = invH_;
+  for (int a = 0; a < 3; ++a) {
+    w.n_[a] = box.extent(a);
+    w.lo_[a] = box.lo[a] == 0 ? lo_[a] : lo_[a] + box.lo[a] * h_[a];
+    w.hi_[a] = box.hi[a] == n_[a] ? hi_[a] : lo_[a] + box.hi[a] * h_[a];
+  }
+  w.numCells_ = box.numCells();
+  for (int a = 0; a < 3; ++a) w.faceCount_[a] = w.numCells_ / w.n_[a] * (w.n_[a] + 1);
+  return w;
+}
+
 double Grid::minSpacing() const { return std::min({h_[0], h_[1], h_[2]}); }
 
 std::array<int, 3> Grid::ijk(std::size_t c) const {

@@ -11,6 +11,7 @@ namespace cpm {
 Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t particleCapacity)
     : grid_(grid), options_(options), stress_(makeStressModel(options.stressModel, options.stress)),
       cellSums_(kCellSumStride * grid.numCells(), 0.0), cells_(grid.numCells()), cellStart_(grid.numCells() + 1) {
+  counted_ = grid_.allCells();
   if (!(options.dt > 0.0)) throw std::invalid_argument("cpm::Stepper: dt must be positive");
   pressureGradient_.resize(grid_);
   epsGradient_.resize(grid_);
@@ -79,14 +80,14 @@ void Stepper::accumulate(const ParticleArrays& p) {
 void Stepper::finalise() {
   finaliseCellStatistics(grid_, cellSums_.data(), options_.statistics, cells_);   // sections 4, 5 (b)
   evaluateCellStress(*stress_, cells_);                                           // section 6
-  viscousCapped_ = capViscousStress(grid_, options_.dt, options_.collision.maxViscousDiffusionNumber, cells_);
+  viscousCapped_ = capViscousStress(grid_, options_.dt, options_.collision.maxViscousDiffusionNumber, cells_, &counted_);
   faceGradient(grid_, cells_.pressure.data(), pressureGradient_);                 // section 7a
   faceGradient(grid_, cells_.epsS.data(), epsGradient_);
   const StickLimit stick{cells_.solidsVelocity.data(), cells_.bulkDensity.data(), options_.dt};
   viscousLimitedFaces_ = viscousCellForces(
       grid_, cells_.viscousStress.data(), cells_.epsS.data(), options_.collision.wallStress,
       cells_.viscousForce.data(),
-      options_.collision.viscousLimit == ViscousLimit::Stick ? &stick : nullptr);   // section 7b, eq. 28
+      options_.collision.viscousLimit == ViscousLimit::Stick ? &stick : nullptr, &counted_);   // section 7b, eq. 28
   collisionFields_.pack(grid_, cells_, pressureGradient_, epsGradient_);
 }
 

@@ -5,7 +5,8 @@
      initial_integrate  half kick with f(t) (+ implicit drag), drift,
                         walls (so that no atom leaves the box at exchange)
      -- LIGGGHTS: exchange/reneighbour, f(t+dt) from fix gravity & coupling --
-     final_integrate    cell sums of the local atoms, MPI sum over ranks,
+     final_integrate    cell sums of the local atoms, summed with the
+                        neighbouring ranks' halos (docs/parallel.md),
                         statistics & stress, second half kick with f(t+dt),
                         collision update, corrected position, walls
 ------------------------------------------------------------------------- */
@@ -13,6 +14,7 @@
 
 #include <mpi.h>
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -31,6 +33,7 @@
 #include "cpm/mapping.hpp"
 #include "cpm/stepper.hpp"
 #include "cpm_cell_vtk.h"
+#include "fix_cpm_halo.h"
 #include "fix_cpm_stepper_options.h"
 
 using namespace LAMMPS_NS;
@@ -89,7 +92,7 @@ void FixCPM::printSafeguards() const
 {
   if (comm->me != 0 || safeguards_.steps == 0) return;
   const double particleSteps = safeguards_.particleSteps > 0 ? safeguards_.particleSteps : 1.0;
-  const cpm::Grid &g = stepper_->grid();
+  const cpm::Grid &g = halo_->whole();
   double interiorFaces = 0.0;   // the stick limit acts on interior faces, 3 components each
   for (int a = 0; a < 3; ++a) interiorFaces += 3.0 * double(g.cells(a) - 1) * double(g.numCells() / g.cells(a));
   const double faceSteps = double(safeguards_.steps) * std::max(interiorFaces, 1.0);
@@ -168,7 +171,8 @@ void FixCPM::reset_dt()
 }
 
 // The stepper holds dt and the particle size/density the stress models
-// need, so it is rebuilt whenever those may have changed (each run).
+// need, so it is rebuilt whenever those may have changed (each run), on
+// this rank's window of the grid (docs/parallel.md).
 void FixCPM::buildStepper()
 {
   double local[3] = {0.0, 0.0, 0.0};   // sum of diameters, sum of densities, count
@@ -180,16 +184,70 @@ void FixCPM::buildStepper()
   }
   double global[3];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
-  cfdcpm::ParticleProperties particles;
-  if (global[2] > 0) {
-    particles.meanDiameter = global[0] / global[2];
-    particles.meanDensity = global[1] / global[2];
-  }
+  meanDiameter_ = global[2] > 0 ? global[0] / global[2] : 0.0;
+  meanDensity_ = global[2] > 0 ? global[1] / global[2] : 0.0;
   try {
-    const cfdcpm::GridBox box{{gridLo_[0], gridLo_[1], gridLo_[2]}, {gridHi_[0], gridHi_[1], gridHi_[2]}};
-    stepper_ = cfdcpm::makeStepper(options_, box, update->dt, particles, atom->nmax);
+    const cpm::Grid whole({gridLo_[0], gridLo_[1], gridLo_[2]}, {gridHi_[0], gridHi_[1], gridHi_[2]}, options_.cells);
+    halo_ = std::make_unique<cfdcpm::FixCpmHalo>(world, whole);
   } catch (const std::invalid_argument &e) {
     error->all(FLERR, (std::string("fix cpm: ") + e.what()).c_str());
+  }
+  buildStepperOnWindow(1);
+}
+
+// This rank's window: the cells its atoms' home cells can be in (`margin`
+// layers past its sub-domain's) and the stencil reach around them. A wall
+// of the grid is a wall of the window only where the window reaches it.
+void FixCPM::buildStepperOnWindow(int margin)
+{
+  try {
+    halo_->plan(subDomain(), margin);
+    cfdcpm::ParticleProperties particles;
+    if (meanDiameter_ > 0.0) {
+      particles.meanDiameter = meanDiameter_;
+      particles.meanDensity = meanDensity_;
+    }
+    cpm::StepperOptions stepperOptions = cfdcpm::toStepperOptions(options_, update->dt, particles);
+    const cpm::CellBox &window = halo_->window();
+    for (int a = 0; a < 3; ++a) {
+      if (window.lo[a] > 0) stepperOptions.walls[2 * a].enabled = false;
+      if (window.hi[a] < halo_->whole().cells(a)) stepperOptions.walls[2 * a + 1].enabled = false;
+    }
+    stepper_ = std::make_unique<cpm::Stepper>(halo_->whole().window(window), stepperOptions, atom->nmax);
+    stepper_->setCountedCells(halo_->ownedInWindow());
+  } catch (const std::exception &e) {
+    error->all(FLERR, (std::string("fix cpm: ") + e.what()).c_str());
+  }
+}
+
+cpm::SubDomain FixCPM::subDomain() const
+{
+  cpm::SubDomain sub;
+  for (int a = 0; a < 3; ++a) {
+    sub.lo[a] = domain->sublo[a];
+    sub.hi[a] = domain->subhi[a];
+    sub.lowEnd[a] = comm->myloc[a] == 0;
+    sub.highEnd[a] = comm->myloc[a] == comm->procgrid[a] - 1;
+  }
+  return sub;
+}
+
+// Atoms leave their sub-domain between LIGGGHTS' exchanges (by up to the
+// skin, or more with a neighbour delay): the window follows when one is
+// further out than the margin, or when a sub-domain moved.
+void FixCPM::followParticlesWithWindow()
+{
+  const int before = halo_->margin();
+  const int margin = halo_->marginNeeded(subDomain(), atom->nlocal ? atom->x[0] : nullptr, atom->nlocal);
+  if (margin == 0) return;
+  buildStepperOnWindow(margin);
+  if (margin > before && comm->me == 0) {
+    char msg[200];
+    snprintf(msg, sizeof msg,
+             "fix cpm: step " BIGINT_FORMAT ": an atom is %d cell layer(s) outside its sub-domain; the halo follows\n",
+             update->ntimestep, margin);
+    if (screen) fputs(msg, screen);
+    if (logfile) fputs(msg, logfile);
   }
 }
 
@@ -198,10 +256,11 @@ void FixCPM::buildStepper()
 void FixCPM::setup(int)
 {
   checkParticlesInsideGrid();
+  followParticlesWithWindow();
   stepper_->accumulate(particleArrays());
   sumCellStatisticsOverRanks();
   stepper_->finalise();
-  updateGlobalOutput(0, 0);
+  updateGlobalOutput(0, 0, 0, 0);
   printMemory();
 }
 
@@ -263,6 +322,7 @@ void FixCPM::initial_integrate(int)
 void FixCPM::final_integrate()
 {
   auto t = Clock::now();
+  followParticlesWithWindow();
   const cpm::ParticleArrays p = particleArrays();
   // Table 2 step 5 gives u': before the statistics with statistics_velocity
   // full, after them with half (the default; docs/cpm-core.md choice 12).
@@ -276,9 +336,8 @@ void FixCPM::final_integrate()
   stepper_->kickAfterStatistics(p, particleForcing());
   const cpm::StepReport report = stepper_->applyCollisions(p, true);     // sections 7 and 9
   lap(COLLISIONS_WALLS, t);
-  updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_);
-  viscousLimitedFaces_ = double(stepper_->viscousLimitedFaces());   // global, as the summed cell fields
-  viscousCappedCells_ = double(stepper_->viscousCappedCells());
+  updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_,
+                     stepper_->viscousLimitedFaces(), stepper_->viscousCappedCells());
   safeguards_.steps += 1;
   safeguards_.particleSteps += double(atom->natoms);
   safeguards_.limitedCorrections += limitedCorrections_;
@@ -287,45 +346,77 @@ void FixCPM::final_integrate()
   writeCellFieldsIfDue();
 }
 
-// First exchange scheme (docs/fix_cpm.md): every rank holds the whole grid's
-// sums and they are summed with one MPI_Allreduce per step.
+// Halo exchange (docs/parallel.md): the partial sums of the cells shared
+// with a neighbouring rank go to their owner and the totals come back.
 void FixCPM::sumCellStatisticsOverRanks()
 {
-  if (comm->nprocs == 1) return;
-  MPI_Allreduce(MPI_IN_PLACE, stepper_->cellSums(), static_cast<int>(stepper_->cellSumCount()), MPI_DOUBLE,
-                MPI_SUM, world);
+  halo_->sum(stepper_->cellSums());
 }
 
-// The sums are the same on every rank after the reduction: a collective error.
+// Every rank decides together: the first non-finite cell by global index.
 void FixCPM::stopIfCellSumsNotFinite()
 {
   const cpm::CellFields &cells = stepper_->cells();
-  if (cells.nonFiniteCells == 0) return;
+  long long count = static_cast<long long>(cells.nonFiniteCells), first = LLONG_MAX;
+  if (halo_->parallel()) {
+    const cpm::Grid &window = stepper_->grid();
+    const cpm::CellBox &box = halo_->window();
+    count = 0;
+    const double *sums = stepper_->cellSums();
+    for (std::size_t c = 0; c < window.numCells() && cells.nonFiniteCells > 0; ++c) {
+      const auto ijk = window.ijk(c);
+      if (!halo_->ownedInWindow().contains(ijk[0], ijk[1], ijk[2])) continue;
+      double total = 0.0;
+      for (int k = 0; k < cpm::kCellSumStride; ++k) total += sums[c * cpm::kCellSumStride + k];
+      if (std::isfinite(total)) continue;
+      ++count;
+      const long long global = static_cast<long long>(
+          halo_->whole().index(ijk[0] + box.lo[0], ijk[1] + box.lo[1], ijk[2] + box.lo[2]));
+      first = std::min(first, global);
+    }
+    long long firstAll = LLONG_MAX, countAll = 0;
+    MPI_Allreduce(&first, &firstAll, 1, MPI_LONG_LONG, MPI_MIN, world);
+    if (firstAll == LLONG_MAX) return;
+    MPI_Allreduce(&count, &countAll, 1, MPI_LONG_LONG, MPI_SUM, world);
+    first = firstAll;
+    count = countAll;
+  } else {
+    if (count == 0) return;
+    first = static_cast<long long>(cells.firstNonFiniteCell);
+  }
   char msg[256];
   snprintf(msg, sizeof msg,
-           "fix cpm: non-finite cell statistics in %zu cell(s), the first is cell %zu, at step " BIGINT_FORMAT
+           "fix cpm: non-finite cell statistics in %lld cell(s), the first is cell %lld, at step " BIGINT_FORMAT
            " (a particle position or velocity is NaN/Inf: check the forces and the time step)",
-           cells.nonFiniteCells, cells.firstNonFiniteCell, update->ntimestep);
+           count, first, update->ntimestep);
   error->all(FLERR, msg);
 }
 
-void FixCPM::updateGlobalOutput(long limited, long walls)
+// Over the owned cells of every rank (each cell counted once).
+void FixCPM::updateGlobalOutput(long limited, long walls, std::size_t limitedFaces, std::size_t cappedCells)
 {
-  // The cell fields are global (summed over ranks): every rank gets the same.
   const cpm::CellFields &cells = stepper_->cells();
+  const cpm::Grid &window = stepper_->grid();
+  const cpm::CellBox owned = halo_->ownedInWindow();
   double maxEps = 0.0, massTheta = 0.0, mass = 0.0;
-  for (std::size_t c = 0; c < cells.numCells(); ++c) {
-    const double eps = cells.epsS[c];
-    maxEps = std::max(maxEps, eps);
-    massTheta += cells.mass[c] * cells.theta[c];
-    mass += cells.mass[c];
-  }
+  for (int k = owned.lo[2]; k < owned.hi[2]; ++k)
+    for (int j = owned.lo[1]; j < owned.hi[1]; ++j)
+      for (int i = owned.lo[0]; i < owned.hi[0]; ++i) {
+        const std::size_t c = window.index(i, j, k);
+        maxEps = std::max(maxEps, cells.epsS[c]);
+        massTheta += cells.mass[c] * cells.theta[c];
+        mass += cells.mass[c];
+      }
+  double local[6] = {double(limited), double(walls), massTheta, mass, double(limitedFaces), double(cappedCells)};
+  double global[6];
+  MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_SUM, world);
+  if (halo_->parallel()) MPI_Allreduce(MPI_IN_PLACE, &maxEps, 1, MPI_DOUBLE, MPI_MAX, world);
   maxEpsS_ = maxEps;
-  meanTheta_ = mass > 0.0 ? massTheta / mass : 0.0;
-  double local[2] = {double(limited), double(walls)}, global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  meanTheta_ = global[3] > 0.0 ? global[2] / global[3] : 0.0;
   limitedCorrections_ = global[0];
   wallCollisions_ = global[1];
+  viscousLimitedFaces_ = global[4];
+  viscousCappedCells_ = global[5];
 }
 
 // f_ID[1] max cell eps_s, [2] mass-weighted mean cell Theta [m^2/s^2],
@@ -352,24 +443,30 @@ double FixCPM::compute_vector(int n)
 void FixCPM::writeCellFieldsIfDue()
 {
   if (options_.vtkEvery <= 0 || update->ntimestep % options_.vtkEvery != 0) return;
-  if (comm->me != 0) return;   // the fields are global after the sum over ranks
+  // each rank holds its window: the owned cells go to rank 0 (output steps only)
+  cpm::CellFields gathered;
+  if (halo_->parallel()) halo_->gatherOnRoot(stepper_->cells(), gathered);
+  if (comm->me != 0) return;
   char name[32];
   snprintf(name, sizeof name, "_" BIGINT_FORMAT ".vtk", update->ntimestep);
   const std::string path = options_.vtkPrefix + name;
   try {
-    cfdcpm::writeCellFieldsVtk(path, stepper_->grid(), stepper_->cells(), update->ntimestep);
+    cfdcpm::writeCellFieldsVtk(path, halo_->whole(), halo_->parallel() ? gathered : stepper_->cells(),
+                               update->ntimestep);
   } catch (const std::runtime_error &e) {
     error->one(FLERR, (std::string("fix cpm: ") + e.what()).c_str());
   }
 }
 
 // Bytes this rank's fix holds: the stepper's per-particle buffers (32 per
-// particle) and per-cell fields (about 700 per cell, every rank holds the
-// whole grid); the coupling's arrays are read in place. LIGGGHTS adds it
-// to the "Memory usage per processor" line; setup() prints the split.
+// particle), per-cell fields (about 700 per cell of this rank's window) and
+// the halo buffers; the coupling's arrays are read in place. LIGGGHTS adds
+// it to the "Memory usage per processor" line; setup() prints the split.
 double FixCPM::memory_usage()
 {
-  return stepper_ ? double(stepper_->particleBufferBytes()) + double(stepper_->cellBufferBytes()) : 0.0;
+  if (!stepper_) return 0.0;
+  return double(stepper_->particleBufferBytes()) + double(stepper_->cellBufferBytes()) +
+         double(halo_->exchange().bufferBytes());
 }
 
 void FixCPM::printMemory()
@@ -380,8 +477,9 @@ void FixCPM::printMemory()
   const double perCell = double(stepper_->cellBufferBytes()) / double(stepper_->grid().numCells());
   char msg[256];
   snprintf(msg, sizeof msg,
-           "fix cpm: memory %.1f MiB on rank 0 (%.0f bytes per local particle, %.0f per grid cell, %zu cells)\n",
-           memory_usage() / 1048576.0, perParticle, perCell, stepper_->grid().numCells());
+           "fix cpm: memory %.1f MiB on rank 0 (%.0f bytes per local particle, %.0f per window cell, %zu of the "
+           "grid's %zu cells in its window)\n",
+           memory_usage() / 1048576.0, perParticle, perCell, stepper_->grid().numCells(), halo_->whole().numCells());
   if (screen) fputs(msg, screen);
   if (logfile) fputs(msg, logfile);
 }

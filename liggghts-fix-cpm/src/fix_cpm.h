@@ -5,8 +5,9 @@
    particles itself, with collisions from the divergence of a per-cell
    continuum particle stress (docs/model.md sections 4-9). A thin
    adaptor: all physics lives in cpm-core (cpm::Stepper); this class hands
-   it LIGGGHTS' atom arrays in place, sums the cell statistics over MPI
-   ranks, and does the output. Documentation: doc/fix_cpm.txt.
+   it LIGGGHTS' atom arrays in place, sums the cell statistics with the
+   neighbouring MPI ranks (FixCpmHalo, docs/parallel.md), and does the
+   output. Documentation: doc/fix_cpm.txt.
 ------------------------------------------------------------------------- */
 #ifdef FIX_CLASS
 
@@ -25,7 +26,8 @@ FixStyle(cpm,FixCPM)
 #include "fix.h"
 #include "fix_cpm_options.h"
 
-namespace cpm { class Stepper; struct ParticleArrays; struct ParticleForcing; }
+namespace cpm { class Stepper; struct ParticleArrays; struct ParticleForcing; struct SubDomain; }
+namespace cfdcpm { class FixCpmHalo; }
 
 namespace LAMMPS_NS {
 
@@ -62,7 +64,9 @@ class FixCPM : public Fix {
  private:
   cfdcpm::FixCpmOptions options_;
   double gridLo_[3], gridHi_[3];   // grid bounds actually used
-  std::unique_ptr<cpm::Stepper> stepper_;
+  std::unique_ptr<cpm::Stepper> stepper_;   // on this rank's window of the grid
+  std::unique_ptr<cfdcpm::FixCpmHalo> halo_;
+  double meanDiameter_ = 0.0, meanDensity_ = 0.0;   // the stress models' particle size and density (all atoms)
 
   // coupled mode: the per-atom arrays the CFD coupling writes
   class FixPropertyAtom *dragCoefficient_, *fluidVelocity_, *explicitForce_;
@@ -90,12 +94,15 @@ class FixCPM : public Fix {
   void checkCouplingProperties();
   void checkParticlesInsideGrid();
   void buildStepper();
+  void buildStepperOnWindow(int margin);
+  cpm::SubDomain subDomain() const;
+  void followParticlesWithWindow();
 
   cpm::ParticleArrays particleArrays() const;
   cpm::ParticleForcing particleForcing();
   void sumCellStatisticsOverRanks();
   void stopIfCellSumsNotFinite();
-  void updateGlobalOutput(long limited, long walls);
+  void updateGlobalOutput(long limited, long walls, std::size_t limitedFaces, std::size_t cappedCells);
   void writeCellFieldsIfDue();
   void printMemory();
 };

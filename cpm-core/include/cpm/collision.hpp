@@ -112,8 +112,10 @@ LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity,
 
 // Section 7b [choice]: caps viscousCoefficient (and scales viscousStress)
 // at maxDiffusionNumber * bulkDensity / (dt sum_a 1/h_a^2). Returns the
-// number of cells capped.
-std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells);
+// number of cells capped (of those in `counted`, when given: a rank's
+// owned cells).
+std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells,
+                             const CellBox* counted = nullptr);
 
 // What ViscousLimit::Stick needs: the cells' mapped solids velocity U_s
 // (3 per cell) and mapped solids mass per volume rho_p eps_s, and dt.
@@ -127,9 +129,11 @@ struct StickLimit {
 // the two neighbouring cells' tau (9 per cell, row-major); cells without
 // mapped particle volume get F_c = 0 (nothing there to push). force: 3/cell.
 // With a StickLimit each face's exchange is limited (ViscousLimit::Stick);
-// returns the number of face components it cut (0 without).
+// returns the number of face components it cut (0 without; a face counts
+// with its low cell, when that is in `counted`, if given).
 std::size_t viscousCellForces(const Grid& grid, const double* viscousStress, const double* epsS,
-                              WallFaceStress wallStress, double* force, const StickLimit* stick = nullptr);
+                              WallFaceStress wallStress, double* force, const StickLimit* stick = nullptr,
+                              const CellBox* counted = nullptr);
 
 // Everything the per-particle update reads, packed so that one pass over the
 // 8 corners (and one per face axis) fetches it all:

@@ -16,6 +16,30 @@
 
 namespace cpm {
 
+// A box of cells [lo, hi) in the cell indices of a grid, per axis (a
+// rank's sub-domain, its window with halo: docs/parallel.md).
+struct CellBox {
+  std::array<int, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}};
+  int extent(int axis) const { return std::max(hi[axis] - lo[axis], 0); }
+  bool empty() const { return extent(0) == 0 || extent(1) == 0 || extent(2) == 0; }
+  std::size_t numCells() const {
+    return static_cast<std::size_t>(extent(0)) * static_cast<std::size_t>(extent(1)) * static_cast<std::size_t>(extent(2));
+  }
+  bool contains(int i, int j, int k) const {
+    return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2];
+  }
+  // Index of cell (i, j, k) (global indices, inside the box) in an array of
+  // the box's cells, x fastest: the index in the grid window() gives.
+  std::size_t indexOf(int i, int j, int k) const {
+    return static_cast<std::size_t>(i - lo[0]) +
+           static_cast<std::size_t>(extent(0)) * (static_cast<std::size_t>(j - lo[1]) +
+                                                  static_cast<std::size_t>(extent(1)) * static_cast<std::size_t>(k - lo[2]));
+  }
+  bool operator==(const CellBox& o) const { return lo == o.lo && hi == o.hi; }
+};
+
+CellBox intersection(const CellBox& a, const CellBox& b);
+
 class Grid {
  public:
   // Box [lo, hi] split into cells[0] x cells[1] x cells[2] equal cells.
@@ -54,6 +78,13 @@ class Grid {
     return index(cellCoordinate(0, p[0]), cellCoordinate(1, p[1]), cellCoordinate(2, p[2]));
   }
 
+  // The whole grid as a CellBox, and the grid of the cells of `box` (inside
+  // this grid, not empty): the same spacing, bit for bit, so a particle's
+  // stencil weights are those of the whole grid up to the rounding of its
+  // offset; a bound of the box on a bound of this grid is that bound exactly.
+  CellBox allCells() const { return CellBox{{{0, 0, 0}}, n_}; }
+  Grid window(const CellBox& box) const;
+
   std::size_t numFaces(int axis) const { return faceCount_[axis]; }
   std::size_t faceIndex(int axis, int i, int j, int k) const {
     const std::size_t ex = n_[0] + (axis == 0), ey = n_[1] + (axis == 1);
@@ -61,6 +92,7 @@ class Grid {
   }
 
  private:
+  Grid() = default;
   std::array<double, 3> lo_, hi_, h_, invH_;
   std::array<int, 3> n_;
   std::size_t numCells_;

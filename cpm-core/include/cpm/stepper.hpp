@@ -102,7 +102,13 @@ class Stepper {
   // All phases with the same forcing for both half kicks (serial caller).
   StepReport step(const ParticleArrays& particles, const ParticleForcing& forcing);
 
+  // The grid the stepper works on: the whole grid, or a rank's window of it
+  // (docs/parallel.md; the walls of faces inside the whole grid are then
+  // disabled in options().walls by the caller). The safeguard counts of
+  // finalise() take only the cells of setCountedCells() (default: all).
   const Grid& grid() const { return grid_; }
+  void setCountedCells(const CellBox& cells) { counted_ = cells; }
+  const CellBox& countedCells() const { return counted_; }
   const StepperOptions& options() const { return options_; }
   const StressModel& stressModel() const { return *stress_; }
   // Finalised per-cell fields (eps_s, U_s, p_s, Theta, |S|, ...), valid after finalise().
@@ -133,6 +139,7 @@ class Stepper {
   CellFields cells_;
   FaceVectorField pressureGradient_, epsGradient_;
   CollisionFieldStorage collisionFields_;
+  CellBox counted_;
   std::size_t viscousCapped_ = 0;
   std::size_t viscousLimitedFaces_ = 0;
   // Per particle only the home cell is stored: the stencils and volumes are

@@ -26,6 +26,7 @@
 #include "fileName.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "cpm/halo.hpp"
 #include "cpm/views.hpp"
 
 #include <array>
@@ -99,6 +100,10 @@ public:
 
     //- The grid of the script's fix cpm (false: the script has none, DEM)
     virtual bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const = 0;
+
+    //- This rank's particle sub-domain (false: unknown; the coupling then
+    //  works on the whole grid on every rank)
+    virtual bool subDomain(cpm::SubDomain&) const { return false; }
 
     //- Wall seconds of the particle step's parts since the start, for the
     //  log (fix cpm's phases; empty where the script has no fix cpm)

@@ -4,7 +4,6 @@
 #include "cpmMeshGrid.H"
 #include "volFields.H"
 
-#include <mpi.h>
 #include <algorithm>
 #include <cmath>
 
@@ -72,30 +71,4 @@ cpm::Grid Foam::cpmMeshGrid::gridOf(const fvMesh& mesh)
             << " coupling needs a uniform Cartesian mesh" << exit(FatalError);
     }
     return cpm::Grid(lo, hi, n);
-}
-
-
-void Foam::cpmMeshGrid::gather
-(
-    const double* local,
-    int ncomp,
-    std::vector<double>& global
-) const
-{
-    global.assign(ncomp*numCells(), 0.0);
-    forAll(globalIndex_, celli)
-    {
-        for (int k = 0; k < ncomp; ++k)
-        {
-            global[ncomp*globalIndex_[celli] + k] = local[ncomp*celli + k];
-        }
-    }
-    if (Pstream::parRun())
-    {
-        MPI_Allreduce
-        (
-            MPI_IN_PLACE, global.data(), int(global.size()),
-            MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD
-        );
-    }
 }

@@ -32,11 +32,6 @@ public:
     const cpm::Grid& grid() const { return grid_; }
     std::size_t numCells() const { return grid_.numCells(); }
     const labelList& globalIndex() const { return globalIndex_; }
-
-    //- Scatters a local cell field (ncomp doubles per local cell) into a
-    //  zeroed global array (ncomp per grid cell) and sums it over the ranks,
-    //  so every rank holds the whole grid's field
-    void gather(const double* local, int ncomp, std::vector<double>& global) const;
 };
 
 } // End namespace Foam

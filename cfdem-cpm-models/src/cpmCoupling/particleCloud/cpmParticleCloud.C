@@ -3,7 +3,6 @@
 \*---------------------------------------------------------------------------*/
 #include "cpmParticleCloud.H"
 
-#include <mpi.h>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -31,8 +30,9 @@ Foam::cpmParticleCloud::cpmParticleCloud
     minVoidfraction_(couplingDict.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
     logInterval_(couplingDict.lookupOrDefault<label>("logInterval", 10)),
     grid_(mesh),
+    halo_(grid_),
     drag_(dragModel::New(couplingDict)),
-    voidFraction_(voidFractionModel::New(couplingDict, grid_.grid())),
+    voidFraction_(voidFractionModel::New(couplingDict, halo_.windowGrid())),
     locate_(locateModel::New(couplingDict, mesh, grid_)),
     restart_(mesh.time(), couplingDict),
     exchange_
@@ -89,6 +89,11 @@ Foam::cpmParticleCloud::cpmParticleCloud
             << " LIGGGHTS time step " << dtParticle << " s" << exit(FatalError);
     }
     checkCpmGridIsMesh();
+    {
+        cpm::SubDomain sub;   // default: the whole grid
+        exchange_->subDomain(sub);
+        halo_.plan(sub, 1);
+    }
     initialParticles_ = exchange_->totalParticles();
     restart_.checkOutput(mesh.time(), initialParticles_, returnReduce(double(mesh.nCells()), sumOp<double>()));
     if (restart_.resuming())
@@ -140,16 +145,34 @@ void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
 }
 
 
-// A NaN or Inf stops the run at once (docs/cpmFoam.md, "Faults"): the gas on
-// the grid is the same on every rank, so every rank finds the same cell.
+// The window follows the particles (docs/parallel.md): re-planned when one
+// is further outside its sub-domain than the margin, or a sub-domain moved.
+void Foam::cpmParticleCloud::followParticles()
+{
+    cpm::SubDomain sub;
+    exchange_->subDomain(sub);
+    localParticles atoms = exchange_->particles();
+    const int margin = halo_.marginNeeded(sub, atoms.size() ? atoms.position.at(0) : nullptr, atoms.size());
+    if (margin > 0) halo_.plan(sub, margin);
+}
+
+
+// A NaN or Inf stops the run at once (docs/cpmFoam.md, "Faults"): every rank
+// checks its window, and all stop with the first bad cell (global index).
 void Foam::cpmParticleCloud::checkGasFinite() const
 {
     static const char* const names[kGas] = {"U", "U", "U", "grad p", "grad p", "grad p", "voidfraction", "p"};
     const auto bad = std::find_if_not(gasOnGrid_.begin(), gasOnGrid_.end(), [](double v) { return std::isfinite(v); });
-    if (bad == gasOnGrid_.end()) return;
-    const std::size_t k = std::size_t(bad - gasOnGrid_.begin());
+    label first = labelMax;
+    if (bad != gasOnGrid_.end())
+    {
+        const std::size_t k = std::size_t(bad - gasOnGrid_.begin());
+        first = label(kGas)*halo_.globalIndex(k/kGas) + label(k % kGas);
+    }
+    reduce(first, minOp<label>());
+    if (first == labelMax) return;
     std::ostringstream what;
-    what << "non-finite gas field " << names[k % kGas] << " (" << *bad << ") in grid cell " << k/kGas
+    what << "non-finite gas field " << names[first % kGas] << " in grid cell " << first/kGas
          << " (global index) before the particle step at t = " << mesh_.time().timeName()
          << " s: the gas solver diverged (check the time step, the boundary conditions, minVoidfraction)";
     stopWithFieldsWritten(what.str());
@@ -224,10 +247,11 @@ void Foam::cpmParticleCloud::pushToParticles
         const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
         forAll(p, celli) gasLocal_[kGas*celli + 7] = rho*p[celli];
     }
-    grid_.gather(gasLocal_.data(), kGas, gasOnGrid_);
+    followParticles();
+    halo_.toWindow(gasLocal_.data(), kGas, gasOnGrid_);
     checkGasFinite();
 
-    const cpm::Grid& g = grid_.grid();
+    const cpm::Grid& g = halo_.windowGrid();
     const double* faceGradient[3] = {nullptr, nullptr, nullptr};
     if (facePressureGradient_)
     {
@@ -270,7 +294,7 @@ void Foam::cpmParticleCloud::pushToParticles
 }
 
 
-// grad p on the grid's faces from the gathered p (gasOnGrid_ entry 7):
+// grad p on the window's faces from its p (gasOnGrid_ entry 7):
 // (p_c - p_{c-1}) / h between cells; a boundary face takes the value of the
 // nearest interior face of its axis (cpm-core, collision.hpp).
 void Foam::cpmParticleCloud::facePressureGradient(const cpm::Grid& g)
@@ -292,6 +316,7 @@ void Foam::cpmParticleCloud::mapToGrid
     volVectorField& KslUs
 )
 {
+    followParticles();
     localParticles atoms = exchange_->particles();
     const std::size_t n = atoms.size();
     // members, not locals: no allocation in a step with as many atoms as the last
@@ -326,23 +351,19 @@ void Foam::cpmParticleCloud::mapToGrid
     }
     outsideMesh_ = returnReduce(outside, sumOp<label>());
 
-    cellSums_.assign(kMapped*grid_.numCells(), 0.0);
+    cellSums_.assign(kMapped*halo_.windowCells(), 0.0);
     voidFraction_->map
     (
         {atoms.position.data, n}, {atoms.radius.data, n}, perParticle_.data(), kMapped, cellSums_.data()
     );
-    if (Pstream::parRun())
-    {
-        MPI_Allreduce(MPI_IN_PLACE, cellSums_.data(), int(cellSums_.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    }
+    halo_.toOwners(cellSums_.data(), kMapped, ownerSums_);   // docs/parallel.md
 
     const double Vcell = grid_.grid().cellVolume();
     const double rho = fluid_.density;
-    const labelList& global = grid_.globalIndex();
     scalarField& eps = voidfraction.primitiveFieldRef();
-    forAll(global, celli)
+    forAll(eps, celli)
     {
-        const double* s = &cellSums_[kMapped*global[celli]];
+        const double* s = &ownerSums_[kMapped*celli];
         eps[celli] = max(1.0 - s[0]/Vcell, minVoidfraction_);    // eq. 18, [choice] floor
         Ksl[celli] = s[1]/(Vcell*rho);                           // K_c / rho_f [1/s]
         for (direction d = 0; d < 3; ++d)

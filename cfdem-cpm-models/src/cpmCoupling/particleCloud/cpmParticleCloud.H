@@ -5,11 +5,13 @@
     (dragModel, voidFractionModel, locateModel) selected in
     constant/couplingProperties, and does one coupling step:
 
-      1. gas fields (u_f, grad p, eps_f) onto the global CPM grid;
+      1. gas fields (u_f, grad p, eps_f) onto this rank's window of the CPM
+         grid, from the ranks that own its cells (cpmGridHalo);
       2. per local atom: trilinear interpolation, drag coefficient K_i,
          fluid velocity and explicit force into LIGGGHTS' per-atom arrays;
       3. LIGGGHTS advances dt_fluid (CPM: 1 step; DEM: N = dt_fluid/dt_DEM);
-      4. particles mapped back: eps_s, K_c, K_c U_s and U_s per cell.
+      4. particles mapped back: eps_s, K_c, K_c U_s and U_s per cell, the
+         window's sums added up by the cells' owners.
 
     Model A: K_i = V_i beta/eps_s, explicit force -V_i grad p (docs/model.md section 2);
     Model B: K_i / eps_f, no explicit pressure force (as CFDEM's modelType B).
@@ -19,6 +21,7 @@
 
 #include "fvCFD.H"
 #include "cpmMeshGrid.H"
+#include "cpmGridHalo.H"
 #include "dragModel.H"
 #include "voidFractionModel.H"
 #include "locateModel.H"
@@ -45,6 +48,7 @@ private:
     scalar minVoidfraction_;
     label logInterval_;
     cpmMeshGrid grid_;
+    cpmGridHalo halo_;                  // before voidFraction_: its window grid is the models'
     autoPtr<dragModel> drag_;
     autoPtr<voidFractionModel> voidFraction_;
     autoPtr<locateModel> locate_;
@@ -54,9 +58,10 @@ private:
 
     // Work buffers, kept between steps so that a step allocates nothing
     std::vector<double> gasLocal_;      // 8 per local cell: u_f, grad p [Pa/m], eps_f, 0
-    std::vector<double> gasOnGrid_;     // the same on the global grid
+    std::vector<double> gasOnGrid_;     // the same on this rank's window of the grid
     std::vector<double> perParticle_;   // 8 per atom: V, K, K u, V u
-    std::vector<double> cellSums_;      // 8 per cell
+    std::vector<double> cellSums_;      // 8 per window cell
+    std::vector<double> ownerSums_;     // 8 per local cell: the totals
     List<point> where_;                 // atom positions, for the locate model
     labelList cellOfParticle_;          // its answer
 
@@ -72,11 +77,12 @@ private:
     scalar simStart_;
 
     bool facePressureGradient_ = false;      // pressureGradientAtParticles face
-    std::vector<double> pressureOnGrid_;     // p (times rho) on the global grid
+    std::vector<double> pressureOnGrid_;     // p (times rho) on the window
     cpm::FaceVectorField pressureFaceGradient_;
     void facePressureGradient(const cpm::Grid& g);
 
     void checkCpmGridIsMesh() const;
+    void followParticles();
     void checkGasFinite() const;
     void checkParticlesFinite();
     void stopWithFieldsWritten(const std::string& what) const;

@@ -37,6 +37,7 @@
 #include "input.h"
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "integrate.h"
 #include "modify.h"
 #include "output.h"
@@ -375,6 +376,20 @@ public:
             if (found) return found;
         }
         return nullptr;
+    }
+
+    bool subDomain(cpm::SubDomain& sub) const override
+    {
+        const LAMMPS_NS::Domain* domain = lmp_->domain;
+        const LAMMPS_NS::Comm* comm = lmp_->comm;
+        for (int a = 0; a < 3; ++a)
+        {
+            sub.lo[a] = domain->sublo[a];
+            sub.hi[a] = domain->subhi[a];
+            sub.lowEnd[a] = comm->myloc[a] == 0;
+            sub.highEnd[a] = comm->myloc[a] == comm->procgrid[a] - 1;
+        }
+        return true;
     }
 
     bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const override

@@ -1,0 +1,72 @@
+/* ----------------------------------------------------------------------
+   CFD-CPM: fix cpm's part of the grid on one MPI rank (docs/parallel.md).
+
+   Each rank owns the cells whose centres lie in its LIGGGHTS sub-domain
+   and works on a window around them: the cells its particles' home cells
+   can be in (the sub-domain's cells grown by a margin) plus
+   cpm::kStepperReach layers. After the particles' cell sums, sum() adds
+   the halo copies into their owners and sends the totals back: messages to
+   the neighbouring ranks only, nothing of the whole grid. No LIGGGHTS
+   headers: the fix hands in its sub-domain and atom positions.
+------------------------------------------------------------------------- */
+#ifndef CFDCPM_FIX_CPM_HALO_H
+#define CFDCPM_FIX_CPM_HALO_H
+
+#include <mpi.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "cpm/cell_statistics.hpp"
+#include "cpm/grid.hpp"
+#include "cpm/halo.hpp"
+#include "cpm/mpi/halo_exchange.hpp"
+
+namespace cfdcpm {
+
+class FixCpmHalo {
+ public:
+  FixCpmHalo(MPI_Comm comm, const cpm::Grid &whole);
+
+  // (Re)plans the window for the sub-domain with `margin` layers for
+  // particles outside it. Collective.
+  void plan(const cpm::SubDomain &sub, int margin);
+
+  // The margin the atoms at `positions` (n x 3) need, over all ranks, when
+  // larger than the planned one or when a sub-domain moved; 0 when the plan
+  // holds. Collective (one integer reduction).
+  int marginNeeded(const cpm::SubDomain &sub, const double *positions, std::size_t n) const;
+
+  const cpm::Grid &whole() const { return whole_; }
+  const cpm::CellBox &window() const { return window_; }   // global cell indices
+  const cpm::CellBox &owned() const { return owned_; }
+  cpm::CellBox ownedInWindow() const;   // owned cells in window indices
+  int margin() const { return margin_; }
+  bool parallel() const { return nprocs_ > 1; }
+
+  // Whole cell sums (cpm::kCellSumStride per window cell) in every window
+  // cell from each rank's partial sums. Collective.
+  void sum(double *cellSums);
+
+  // The owned cells' fields of every rank into whole-grid fields on rank 0
+  // (for the cell-field files; the other ranks' `out` is untouched).
+  // Collective; not part of a time step.
+  void gatherOnRoot(const cpm::CellFields &window, cpm::CellFields &out) const;
+
+  const cpm::mpi::HaloExchange &exchange() const { return exchange_; }
+
+ private:
+  MPI_Comm comm_;
+  int me_ = 0, nprocs_ = 1;
+  cpm::Grid whole_;
+  cpm::SubDomain planned_;
+  int margin_ = 0;
+  cpm::CellBox owned_, homeCells_, window_;
+  std::vector<cpm::CellBox> allOwned_;   // every rank's, for gatherOnRoot
+  cpm::mpi::HaloExchange exchange_;
+};
+
+}  // namespace cfdcpm
+
+#endif
