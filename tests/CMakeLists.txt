@@ -65,10 +65,24 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(CHECK_CPM "${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_cpm_run.py")
 set(INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
 
-# MPI: cell sums of np=1 and np=2 agree to round-off after 10 steps ...
+# MPI (docs/parallel.md): the cell fields after 10 steps on 2, 3 and 4 ranks
+# (4 oversubscribed here), split in z, in y, in both, in x down to one cell
+# layer per rank, are those of 1 rank to 1e-12 ...
+set(AGREEMENT bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/decomposition-agreement.sh ${LIGGGHTS_EXE} ${INPUTS}/in.mpi_bed)
 add_test(NAME liggghts_fix_cpm_mpi_cell_sums
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi-agreement.sh ${LIGGGHTS_EXE} ${INPUTS}/in.mpi_bed
-          ${TEST_WORK}/mpi_cell_sums 10 10 -- vtk np1/cells_10.vtk np2/cells_10.vtk --rtol 1e-10)
+  COMMAND ${AGREEMENT} ${TEST_WORK}/mpi_cell_sums 10 1e-12 2:1x1x2 2:1x2x1 3:1x1x3 4:1x2x2 4:2x2x1 4:4x1x1)
+# ... with ranks that hold no atom (the bed fills 0.008 m of the 0.02 m) ...
+add_test(NAME liggghts_fix_cpm_mpi_empty_ranks
+  COMMAND ${AGREEMENT} ${TEST_WORK}/mpi_empty_ranks 10 1e-12 4:1x1x4 4:2x1x2 -- -var zfill 0.008)
+# ... with atoms two cells outside their sub-domains (fast, exchanged every
+# 100 steps only): the windows grow, the fields stay those of 1 rank (the
+# tolerance allows for the growth of round-off over 20 fast steps) ...
+add_test(NAME liggghts_fix_cpm_mpi_stray_atoms
+  COMMAND ${AGREEMENT} ${TEST_WORK}/mpi_stray_atoms 20 1e-9 2:2x1x1 4:2x2x1 -- -var every 100 -var speed 2)
+set_tests_properties(liggghts_fix_cpm_mpi_stray_atoms PROPERTIES
+  ENVIRONMENT "EXPECT=the halo follows")
+set_tests_properties(liggghts_fix_cpm_mpi_empty_ranks liggghts_fix_cpm_mpi_stray_atoms PROPERTIES
+  LABELS integration PROCESSORS 2 TIMEOUT 300)
 # ... and the global statistics within sampling noise after 1000 steps.
 add_test(NAME liggghts_fix_cpm_mpi_statistics
   COMMAND bash -c "bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi-agreement.sh ${LIGGGHTS_EXE} ${INPUTS}/in.mpi_bed \

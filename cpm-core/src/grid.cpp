@@ -9,7 +9,7 @@
 namespace cpm {
 
 Grid::Grid(const std::array<double, 3>& lo, const std::array<double, 3>& hi, const std::array<int, 3>& cells)
-    : lo_(lo), hi_(hi), n_(cells) {
+    : lo_(lo), hi_(hi), origin_(lo), n_(cells) {
   static const char* axisName = "xyz";
   for (int a = 0; a < 3; ++a) {
     if (!(hi[a] > lo[a]) || !std::isfinite(lo[a]) || !std::isfinite(hi[a]))
@@ -39,10 +39,12 @@ Grid Grid::window(const CellBox& box) const {
   Grid w;
   w.h_ = h_;
   w.invH_ = invH_;
+  w.origin_ = origin_;
   for (int a = 0; a < 3; ++a) {
     w.n_[a] = box.extent(a);
-    w.lo_[a] = box.lo[a] == 0 ? lo_[a] : lo_[a] + box.lo[a] * h_[a];
-    w.hi_[a] = box.hi[a] == n_[a] ? hi_[a] : lo_[a] + box.hi[a] * h_[a];
+    w.offset_[a] = offset_[a] + box.lo[a];
+    w.lo_[a] = box.lo[a] == 0 ? lo_[a] : origin_[a] + w.offset_[a] * h_[a];
+    w.hi_[a] = box.hi[a] == n_[a] ? hi_[a] : origin_[a] + (offset_[a] + box.hi[a]) * h_[a];
   }
   w.numCells_ = box.numCells();
   for (int a = 0; a < 3; ++a) w.faceCount_[a] = w.numCells_ / w.n_[a] * (w.n_[a] + 1);
@@ -59,7 +61,7 @@ std::array<int, 3> Grid::ijk(std::size_t c) const {
 
 Vec3 Grid::cellCentre(std::size_t c) const {
   const auto v = ijk(c);
-  return Vec3(lo_[0] + (v[0] + 0.5) * h_[0], lo_[1] + (v[1] + 0.5) * h_[1], lo_[2] + (v[2] + 0.5) * h_[2]);
+  return Vec3(cellCentreCoordinate(0, v[0]), cellCentreCoordinate(1, v[1]), cellCentreCoordinate(2, v[2]));
 }
 
 void computeStencils(const Grid& grid, ConstVec3View positions, ParticleStencil* out) {

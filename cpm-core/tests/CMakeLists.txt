@@ -10,6 +10,7 @@ add_executable(cpm_core_tests
   test_walls.cpp
   test_integrator.cpp
   test_stepper.cpp
-  test_stepper_physics.cpp)
+  test_stepper_physics.cpp
+  test_halo.cpp)
 target_link_libraries(cpm_core_tests PRIVATE cpm::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(cpm_core_tests PROPERTIES LABELS unit)

@@ -49,11 +49,18 @@ class Grid {
   int cells(int axis) const { return n_[axis]; }
   std::size_t numCells() const { return numCells_; }
   double lo(int axis) const { return lo_[axis]; }
+  // A window's coordinates are those of its whole grid: origin() is the
+  // whole grid's lower bound and offset() the window's first cell layer
+  // there (0 and lo() for a whole grid). Every position-to-cell expression
+  // below computes (x - origin) / h - offset, exact in the subtraction of
+  // the integer, so a window gives the whole grid's numbers bit for bit.
+  double origin(int axis) const { return origin_[axis]; }
+  int offset(int axis) const { return offset_[axis]; }
   double hi(int axis) const { return hi_[axis]; }
   double spacing(int axis) const { return h_[axis]; }
   double inverseSpacing(int axis) const { return invH_[axis]; }
   // Coordinate along axis of the centre of cell layer i.
-  double cellCentreCoordinate(int axis, int i) const { return lo_[axis] + (i + 0.5) * h_[axis]; }
+  double cellCentreCoordinate(int axis, int i) const { return origin_[axis] + (i + offset_[axis] + 0.5) * h_[axis]; }
   double minSpacing() const;
   double cellVolume() const { return h_[0] * h_[1] * h_[2]; }
   // Area of one face normal to axis.
@@ -69,7 +76,7 @@ class Grid {
   // The same expression as the stencils' (detail::axisStencil): a point
   // within an ulp of a face lands in the same cell on both sides of the coupling.
   int cellCoordinate(int axis, double x) const {
-    const double s = (x - lo_[axis]) * invH_[axis];
+    const double s = (x - origin_[axis]) * invH_[axis] - offset_[axis];
     if (!(s > 0.0)) return 0;   // also a NaN
     return s >= n_[axis] ? n_[axis] - 1 : static_cast<int>(s);
   }
@@ -93,7 +100,8 @@ class Grid {
 
  private:
   Grid() = default;
-  std::array<double, 3> lo_, hi_, h_, invH_;
+  std::array<double, 3> lo_, hi_, h_, invH_, origin_;
+  std::array<int, 3> offset_{{0, 0, 0}};
   std::array<int, 3> n_;
   std::size_t numCells_;
   std::array<std::size_t, 3> faceCount_;
@@ -134,9 +142,9 @@ inline std::int32_t floorToInt(double t) {
   return truncated - (t < truncated);
 }
 
-inline AxisStencil axisStencil(double x, double lo, double invH, std::int32_t n) {
+inline AxisStencil axisStencil(double x, double origin, double invH, std::int32_t n, std::int32_t offset = 0) {
   AxisStencil a;
-  double s = (x - lo) * invH;   // in cell units, clamped into the grid (a NaN goes to 0)
+  double s = (x - origin) * invH - offset;   // in cell units, clamped into the grid (a NaN goes to 0)
   if (!(s > 0.0)) s = 0.0;
   if (s > n) s = n;
   a.cell = std::min(static_cast<std::int32_t>(s), n - 1);
@@ -156,7 +164,7 @@ inline AxisStencil axisStencil(double x, double lo, double invH, std::int32_t n)
 // particle loop of both adaptors computes one per particle and step.
 inline ParticleStencil computeStencil(const Grid& grid, const double* p) {
   ParticleStencil s;
-  for (int a = 0; a < 3; ++a) s.axis[a] = detail::axisStencil(p[a], grid.lo(a), grid.inverseSpacing(a), grid.cells(a));
+  for (int a = 0; a < 3; ++a) s.axis[a] = detail::axisStencil(p[a], grid.origin(a), grid.inverseSpacing(a), grid.cells(a), grid.offset(a));
   s.homeCell = static_cast<std::int32_t>(grid.index(s.axis[0].cell, s.axis[1].cell, s.axis[2].cell));
   return s;
 }
