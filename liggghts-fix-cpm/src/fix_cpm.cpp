@@ -85,7 +85,31 @@ void FixCPM::post_run()
 {
   // only at the end of a run: the coupling's open-ended run calls
   // cleanup() after every coupled step and prints the totals itself
-  if (update->ntimestep == update->laststep) printSafeguards();
+  if (update->ntimestep == update->laststep) {
+    printSafeguards();
+    printHaloTraffic();
+  }
+}
+
+// Per step: the bytes and messages of the busiest rank and the mean over
+// ranks, against what the whole-grid reduction it replaced reduced on
+// every rank (kCellSumStride doubles per grid cell).
+void FixCPM::printHaloTraffic() const
+{
+  if (!halo_ || !halo_->parallel() || halo_->sums() == 0.0) return;
+  const double steps = halo_->sums();
+  double mine[2] = {halo_->bytesSent() / steps, halo_->messagesSent() / steps}, most[2], total[2];
+  MPI_Allreduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(mine, total, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me != 0) return;
+  const double wholeGrid = double(cpm::kCellSumStride) * 8.0 * double(halo_->whole().numCells());
+  char msg[400];
+  snprintf(msg, sizeof msg,
+           "fix cpm: halo exchange over %.0f steps: %.0f bytes in %.1f messages per step on the busiest of %d ranks "
+           "(mean %.0f bytes); a whole-grid reduction would reduce %.0f bytes on every rank\n",
+           steps, most[0], most[1], comm->nprocs, total[0] / comm->nprocs, wholeGrid);
+  if (screen) fputs(msg, screen);
+  if (logfile) fputs(msg, logfile);
 }
 
 void FixCPM::printSafeguards() const
@@ -262,6 +286,7 @@ void FixCPM::setup(int)
   stepper_->finalise();
   updateGlobalOutput(0, 0, 0, 0);
   printMemory();
+  printMemoryPerRank();
 }
 
 cpm::ParticleArrays FixCPM::particleArrays() const
@@ -480,6 +505,23 @@ void FixCPM::printMemory()
            "fix cpm: memory %.1f MiB on rank 0 (%.0f bytes per local particle, %.0f per window cell, %zu of the "
            "grid's %zu cells in its window)\n",
            memory_usage() / 1048576.0, perParticle, perCell, stepper_->grid().numCells(), halo_->whole().numCells());
+  if (screen) fputs(msg, screen);
+  if (logfile) fputs(msg, logfile);
+}
+
+// The spread over ranks of memory_usage() and of the windows (setup only).
+void FixCPM::printMemoryPerRank()
+{
+  if (!halo_->parallel()) return;
+  const double mine[2] = {memory_usage(), double(stepper_->grid().numCells())};
+  double most[2], least[2];
+  MPI_Allreduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(mine, least, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (comm->me != 0) return;
+  char msg[256];
+  snprintf(msg, sizeof msg,
+           "fix cpm: memory per rank %.1f to %.1f MiB, windows of %.0f to %.0f of the grid's %zu cells (%d ranks)\n",
+           least[0] / 1048576.0, most[0] / 1048576.0, least[1], most[1], halo_->whole().numCells(), comm->nprocs);
   if (screen) fputs(msg, screen);
   if (logfile) fputs(msg, logfile);
 }

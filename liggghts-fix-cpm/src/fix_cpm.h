@@ -50,6 +50,9 @@ class FixCPM : public Fix {
   const cfdcpm::FixCpmOptions &options() const { return options_; }
   // The safeguards' totals since the fix was made (screen and log, rank 0).
   void printSafeguards() const;
+  // The halo exchange's traffic and each rank's memory (docs/parallel.md):
+  // collective, rank 0 prints; nothing on one rank.
+  void printHaloTraffic() const;
   // Grid bounds in use (the box, or the 'bounds' keyword), for the CFD
   // coupling's check that the CPM grid is the CFD mesh.
   const double *gridLo() const { return gridLo_; }
@@ -105,6 +108,7 @@ class FixCPM : public Fix {
   void updateGlobalOutput(long limited, long walls, std::size_t limitedFaces, std::size_t cappedCells);
   void writeCellFieldsIfDue();
   void printMemory();
+  void printMemoryPerRank();
 };
 
 }

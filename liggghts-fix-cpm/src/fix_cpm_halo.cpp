@@ -62,6 +62,8 @@ void FixCpmHalo::plan(const cpm::SubDomain &sub, int margin)
   if (!cpm::partitionsGrid(whole_, allOwned_))
     throw std::runtime_error("the ranks' cells (centres in their sub-domains) do not partition the CPM grid; "
                              "fix cpm needs LIGGGHTS' brick decomposition (processors Px Py Pz)");
+  bytesBefore_ += exchange_.bytesSent();
+  messagesBefore_ += exchange_.messagesSent();
   exchange_ = cpm::mpi::HaloExchange(comm_, cpm::haloLinks(me_, allOwned_, windows));
 }
 
@@ -86,6 +88,7 @@ cpm::CellBox FixCpmHalo::ownedInWindow() const
 void FixCpmHalo::sum(double *cellSums)
 {
   if (nprocs_ == 1) return;
+  sums_ += 1.0;
   exchange_.sumIntoOwners(cellSums, cellSums, cpm::kCellSumStride);
   exchange_.copyToHalos(cellSums, cellSums, cpm::kCellSumStride);
 }

@@ -56,6 +56,12 @@ class FixCpmHalo {
 
   const cpm::mpi::HaloExchange &exchange() const { return exchange_; }
 
+  // Traffic of sum() since construction (over re-plans): calls, and the
+  // bytes and messages this rank sent.
+  double sums() const { return sums_; }
+  double bytesSent() const { return bytesBefore_ + exchange_.bytesSent(); }
+  double messagesSent() const { return messagesBefore_ + exchange_.messagesSent(); }
+
  private:
   MPI_Comm comm_;
   int me_ = 0, nprocs_ = 1;
@@ -65,6 +71,7 @@ class FixCpmHalo {
   cpm::CellBox owned_, homeCells_, window_;
   std::vector<cpm::CellBox> allOwned_;   // every rank's, for gatherOnRoot
   cpm::mpi::HaloExchange exchange_;
+  double sums_ = 0.0, bytesBefore_ = 0.0, messagesBefore_ = 0.0;
 };
 
 }  // namespace cfdcpm

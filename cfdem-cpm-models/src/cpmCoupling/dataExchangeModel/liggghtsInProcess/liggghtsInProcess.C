@@ -249,7 +249,11 @@ public:
         if (!started_) return;
         thermoRow();
         if (!firstRun_) endOpenEndedRun();   // (a restart write has ended it)
-        if (const LAMMPS_NS::FixCPM* cpm = cpmFix()) cpm->printSafeguards();   // as at the end of a run
+        if (const LAMMPS_NS::FixCPM* cpm = cpmFix())   // as at the end of a run
+        {
+            cpm->printSafeguards();
+            cpm->printHaloTraffic();
+        }
     }
 
     //- The open-ended run ends here (whichflag back to 0, as after any run)
