@@ -3,7 +3,7 @@
 # size: the dry bed of bench/speed/in.dry-bed split across the width y (the
 # cells 5 x 10 x 10 mm, the bed 0.226 m deep under a column of 0.45 m or
 # 4.5 m), up to 1,012,500 cells. Prints a table per run: each rank's window
-# and memory, the bytes and messages the busiest rank sends per step, what
+# and memory, the most bytes and messages one rank sends per step, what
 # the whole-grid reduction it replaced reduced on every rank, and the time
 # per step (oversubscribed beyond the cores: time only, the rest is exact).
 #   bench/halo.sh [RANKS...]      (default: 1 2 4)
@@ -39,7 +39,7 @@ if m:
 else:
     window = str(cells)
     memory = re.search(r"fix cpm: memory ([0-9.]+) MiB on rank 0", text).group(1)
-h = re.findall(r"halo exchange over \d+ steps: (\d+) bytes in ([0-9.]+) messages per step", text)
+h = re.findall(r"halo exchange over \d+ steps: per step at most (\d+) bytes and ([0-9.]+) messages", text)
 halo, messages = (h[-1][0], h[-1][1]) if h else ("0", "0")
 reduction = 0 if np == 1 else 29 * 8 * cells   # cpm::kCellSumStride (29) doubles per cell, on every rank
 print(f"{cells:9d} {particles:9d} {np:5d} {window:>15s} {memory:>17s} {halo:>14s} {messages:>8s} {reduction:16d} {ms:11.2f}")

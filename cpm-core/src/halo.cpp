@@ -54,7 +54,7 @@ int layersOutside(const Grid& grid, const CellBox& box, const double* lo, const 
   return layers;
 }
 
-int marginNeeded(const Grid& grid, const CellBox& homeCells, int margin, bool moved, const double* x, std::size_t n) {
+int layersPastSubDomain(const Grid& grid, const CellBox& subDomainCells, const double* x, std::size_t n) {
   double lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
     lo[a] = std::numeric_limits<double>::max();
@@ -65,8 +65,23 @@ int marginNeeded(const Grid& grid, const CellBox& homeCells, int margin, bool mo
       lo[a] = std::min(lo[a], x[3 * i + a]);
       hi[a] = std::max(hi[a], x[3 * i + a]);
     }
-  const int outside = layersOutside(grid, homeCells, lo, hi);
-  return outside > 0 || moved ? margin + outside : 0;
+  return layersOutside(grid, subDomainCells, lo, hi);
+}
+
+int MarginPolicy::next(int margin, int required, bool changed) {
+  const int wanted = std::max(required, 1);
+  if (wanted > margin) {
+    quietCalls = 0;
+    return wanted;
+  }
+  if (wanted == margin) {
+    quietCalls = 0;
+    return changed ? margin : 0;
+  }
+  largestQuiet = quietCalls == 0 ? wanted : std::max(largestQuiet, wanted);
+  if (++quietCalls < patience) return changed ? margin : 0;
+  quietCalls = 0;
+  return largestQuiet;   // the widest of the quiet calls: enough for all of them
 }
 
 std::vector<std::uint32_t> windowIndices(const CellBox& window, const CellBox& part) {

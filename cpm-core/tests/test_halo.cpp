@@ -62,9 +62,26 @@ TEST(Halo, WindowHoldsTheOverlappedCellsAndTheLayersClipped) {
   EXPECT_EQ(layersOutside(g, windowCells(g, s, 0), lo, hi), 0);
   const double far[3] = {0.003, 0.001, 0.001};   // cell 0: two layers below cell 2
   EXPECT_EQ(layersOutside(g, windowCells(g, s, 0), far, hi), 2);
-  EXPECT_EQ(marginNeeded(g, windowCells(g, s, 0), 0, false, far, 1), 2);
-  EXPECT_EQ(marginNeeded(g, windowCells(g, s, 0), 1, true, lo, 1), 1);   // moved: re-plan, same margin
-  EXPECT_EQ(marginNeeded(g, windowCells(g, s, 0), 1, false, lo, 1), 0);
+  EXPECT_EQ(layersPastSubDomain(g, windowCells(g, s, 0), far, 1), 2);
+  EXPECT_EQ(layersPastSubDomain(g, windowCells(g, s, 0), lo, 1), 0);
+  EXPECT_EQ(layersPastSubDomain(g, windowCells(g, s, 0), nullptr, 0), 0);   // no atoms
+}
+
+TEST(Halo, MarginGrowsAtOnceAndShrinksAfterPatience) {
+  MarginPolicy policy;
+  policy.patience = 3;
+  EXPECT_EQ(policy.next(1, 0, false), 0);   // holds (the margin is at least 1)
+  EXPECT_EQ(policy.next(1, 1, true), 1);    // a sub-domain changed: re-plan, same margin
+  EXPECT_EQ(policy.next(1, 3, false), 3);   // an atom 3 layers out: grow at once
+  EXPECT_EQ(policy.next(3, 3, false), 0);
+  EXPECT_EQ(policy.next(3, 2, false), 0);   // less needed: wait ...
+  EXPECT_EQ(policy.next(3, 1, false), 0);
+  EXPECT_EQ(policy.next(3, 0, false), 2);   // ... then the widest of the quiet calls
+  EXPECT_EQ(policy.next(2, 1, false), 0);
+  EXPECT_EQ(policy.next(2, 2, false), 0);   // needed again: the count starts over
+  EXPECT_EQ(policy.next(2, 1, false), 0);
+  EXPECT_EQ(policy.next(2, 1, false), 0);
+  EXPECT_EQ(policy.next(2, 1, false), 1);
 }
 
 TEST(Halo, LinksPairTheSameCellsInTheSameOrderOnBothSides) {

@@ -105,8 +105,8 @@ void FixCPM::printHaloTraffic() const
   const double wholeGrid = double(cpm::kCellSumStride) * 8.0 * double(halo_->whole().numCells());
   char msg[400];
   snprintf(msg, sizeof msg,
-           "fix cpm: halo exchange over %.0f steps: %.0f bytes in %.1f messages per step on the busiest of %d ranks "
-           "(mean %.0f bytes); a whole-grid reduction would reduce %.0f bytes on every rank\n",
+           "fix cpm: halo exchange over %.0f steps: per step at most %.0f bytes and %.1f messages sent by one of %d "
+           "ranks (mean %.0f bytes); a whole-grid reduction would reduce %.0f bytes on every rank\n",
            steps, most[0], most[1], comm->nprocs, total[0] / comm->nprocs, wholeGrid);
   if (screen) fputs(msg, screen);
   if (logfile) fputs(msg, logfile);
@@ -224,6 +224,10 @@ void FixCPM::buildStepper()
 // of the grid is a wall of the window only where the window reaches it.
 void FixCPM::buildStepperOnWindow(int margin)
 {
+  // every rank must learn of a failure (a partition that does not hold, no
+  // memory for the window) before the next collective, or the others hang
+  std::string failure;
+  stepper_.reset();   // the old window's memory first
   try {
     halo_->plan(subDomain(), margin);
     cfdcpm::ParticleProperties particles;
@@ -240,8 +244,13 @@ void FixCPM::buildStepperOnWindow(int margin)
     stepper_ = std::make_unique<cpm::Stepper>(halo_->whole().window(window), stepperOptions, atom->nmax);
     stepper_->setCountedCells(halo_->ownedInWindow());
   } catch (const std::exception &e) {
-    error->all(FLERR, (std::string("fix cpm: ") + e.what()).c_str());
+    failure = std::string("fix cpm: ") + e.what();
   }
+  int failed = failure.empty() ? 0 : 1, anyFailed = 0;
+  MPI_Allreduce(&failed, &anyFailed, 1, MPI_INT, MPI_MAX, world);
+  if (!anyFailed) return;
+  if (failed) error->one(FLERR, failure.c_str());
+  error->all(FLERR, "fix cpm: another rank could not set up its part of the grid (its message says why)");
 }
 
 cpm::SubDomain FixCPM::subDomain() const

@@ -31,20 +31,29 @@ constexpr int kGathered = 8;   // eps_s, U_s (3), p_s, Theta, |S|, particles
 
 }  // namespace
 
-FixCpmHalo::FixCpmHalo(MPI_Comm comm, const cpm::Grid &whole) : comm_(comm), whole_(whole)
+// A communicator of its own, so that no other message on LIGGGHTS' world
+// (the coupling's, in the same process) can match the halo's.
+FixCpmHalo::FixCpmHalo(MPI_Comm comm, const cpm::Grid &whole) : whole_(whole)
 {
+  MPI_Comm_dup(comm, &comm_);
   MPI_Comm_rank(comm_, &me_);
   MPI_Comm_size(comm_, &nprocs_);
-  owned_ = homeCells_ = window_ = whole_.allCells();
+  owned_ = subDomainCells_ = window_ = whole_.allCells();
+}
+
+FixCpmHalo::~FixCpmHalo()
+{
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Comm_free(&comm_);
 }
 
 void FixCpmHalo::plan(const cpm::SubDomain &sub, int margin)
 {
-  planned_ = sub;
   margin_ = std::max(margin, 1);
   if (nprocs_ == 1) return;   // the whole grid, no halo
   owned_ = cpm::ownedCells(whole_, sub);
-  homeCells_ = cpm::windowCells(whole_, sub, margin_);
+  subDomainCells_ = cpm::windowCells(whole_, sub, 0);
   window_ = cpm::windowCells(whole_, sub, margin_ + cpm::kStepperReach);
 
   std::array<int, 12> mine;
@@ -67,12 +76,13 @@ void FixCpmHalo::plan(const cpm::SubDomain &sub, int margin)
   exchange_ = cpm::mpi::HaloExchange(comm_, cpm::haloLinks(me_, allOwned_, windows));
 }
 
-int FixCpmHalo::marginNeeded(const cpm::SubDomain &sub, const double *x, std::size_t n) const
+int FixCpmHalo::marginNeeded(const cpm::SubDomain &sub, const double *x, std::size_t n)
 {
   if (nprocs_ == 1) return 0;
-  int need = cpm::marginNeeded(whole_, homeCells_, margin_, !(sub == planned_), x, n), needAll = 0;
-  MPI_Allreduce(&need, &needAll, 1, MPI_INT, MPI_MAX, comm_);
-  return needAll;
+  const bool changed = !(cpm::ownedCells(whole_, sub) == owned_) || !(cpm::windowCells(whole_, sub, 0) == subDomainCells_);
+  int mine[2] = {cpm::layersPastSubDomain(whole_, subDomainCells_, x, n), changed ? 1 : 0}, all[2];
+  MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MAX, comm_);
+  return policy_.next(margin_, all[0], all[1] != 0);
 }
 
 cpm::CellBox FixCpmHalo::ownedInWindow() const
@@ -129,7 +139,7 @@ void FixCpmHalo::gatherOnRoot(const cpm::CellFields &cells, cpm::CellFields &out
   const cpm::CellBox everything = whole_.allCells();
   for (int r = 0; r < nprocs_; ++r) {
     const std::vector<std::uint32_t> cellsOfRank = cpm::windowIndices(everything, allOwned_[r]);
-    const double *in = &all[std::size_t(offsets[r])];
+    const double *in = all.data() + offsets[r];   // (a rank may own no cell: offset == size)
     for (std::size_t k = 0; k < cellsOfRank.size(); ++k) {
       const std::size_t c = cellsOfRank[k];
       const double *v = in + kGathered * k;

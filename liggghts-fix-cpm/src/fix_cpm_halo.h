@@ -27,16 +27,19 @@ namespace cfdcpm {
 
 class FixCpmHalo {
  public:
-  FixCpmHalo(MPI_Comm comm, const cpm::Grid &whole);
+  FixCpmHalo(MPI_Comm comm, const cpm::Grid &whole);   // collective (duplicates comm)
+  ~FixCpmHalo();
+  FixCpmHalo(const FixCpmHalo &) = delete;
+  FixCpmHalo &operator=(const FixCpmHalo &) = delete;
 
   // (Re)plans the window for the sub-domain with `margin` layers for
   // particles outside it. Collective.
   void plan(const cpm::SubDomain &sub, int margin);
 
-  // The margin the atoms at `positions` (n x 3) need, over all ranks, when
-  // larger than the planned one or when a sub-domain moved; 0 when the plan
-  // holds. Collective (one integer reduction).
-  int marginNeeded(const cpm::SubDomain &sub, const double *positions, std::size_t n) const;
+  // The margin to re-plan with for the atoms at `positions` (n x 3), or 0
+  // when the plan holds (cpm::MarginPolicy over all ranks). Collective (one
+  // reduction of two integers).
+  int marginNeeded(const cpm::SubDomain &sub, const double *positions, std::size_t n);
 
   const cpm::Grid &whole() const { return whole_; }
   const cpm::CellBox &window() const { return window_; }   // global cell indices
@@ -66,9 +69,9 @@ class FixCpmHalo {
   MPI_Comm comm_;
   int me_ = 0, nprocs_ = 1;
   cpm::Grid whole_;
-  cpm::SubDomain planned_;
   int margin_ = 0;
-  cpm::CellBox owned_, homeCells_, window_;
+  cpm::MarginPolicy policy_;
+  cpm::CellBox owned_, subDomainCells_, window_;
   std::vector<cpm::CellBox> allOwned_;   // every rank's, for gatherOnRoot
   cpm::mpi::HaloExchange exchange_;
   double sums_ = 0.0, bytesBefore_ = 0.0, messagesBefore_ = 0.0;

@@ -53,10 +53,24 @@ CellBox windowCells(const Grid& grid, const SubDomain& sub, int layers);
 // past `box`: 0 when all its points' cells are inside.
 int layersOutside(const Grid& grid, const CellBox& box, const double* lo, const double* hi);
 
-// The margin a rank planned with `margin` needs for its points x (n x 3):
-// 0 while every point's cell is in `homeCells` and `moved` is false, else
-// margin plus the layers the points reach past homeCells (a re-plan).
-int marginNeeded(const Grid& grid, const CellBox& homeCells, int margin, bool moved, const double* x, std::size_t n);
+// How many cell layers the points x (n x 3) reach past the cells their
+// sub-domain overlaps (windowCells(grid, sub, 0)): 0 when all are inside.
+int layersPastSubDomain(const Grid& grid, const CellBox& subDomainCells, const double* x, std::size_t n);
+
+// When a rank's window is re-planned (docs/parallel.md). `required` is the
+// largest layersPastSubDomain over all ranks, `changed` whether any rank's
+// sub-domain cells changed. next() returns the margin to re-plan with, or 0
+// to keep `margin`: a larger one (at least 1) at once, the same one when a
+// sub-domain changed, a smaller one after `patience` calls in a row that
+// all needed less (so one stray atom does not widen every window for good,
+// and windows do not flicker). Every rank calls it with the same reduced
+// values and so keeps the same state.
+struct MarginPolicy {
+  int patience = 200;
+  int quietCalls = 0;
+  int largestQuiet = 0;
+  int next(int margin, int required, bool changed);
+};
 
 // Indices, in the window `window` (CellBox::indexOf), of the cells of `part`
 // (inside the window), in the order of the global cell index.

@@ -6,26 +6,37 @@
 #include <mpi.h>
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <utility>
 
 Foam::cpmGridHalo::cpmGridHalo(const cpmMeshGrid& mesh)
 :
     mesh_(mesh),
-    homeCells_(mesh.grid().allCells()),
+    comm_(MPI_COMM_NULL),
+    subDomainCells_(mesh.grid().allCells()),
     window_(mesh.grid().allCells()),
     windowGrid_(mesh.grid())
-{}
+{
+    if (Pstream::parRun()) MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+}
+
+
+Foam::cpmGridHalo::~cpmGridHalo()
+{
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (comm_ != MPI_COMM_NULL && !finalized) MPI_Comm_free(&comm_);
+}
 
 
 void Foam::cpmGridHalo::plan(const cpm::SubDomain& sub, int margin)
 {
     const cpm::Grid& g = mesh_.grid();
     const labelList& global = mesh_.globalIndex();
-    planned_ = sub;
     margin_ = std::max(margin, 1);
     if (!Pstream::parRun())   // the whole grid, in mesh order
     {
-        homeCells_ = window_ = g.allCells();
+        subDomainCells_ = window_ = g.allCells();
         windowGrid_ = g;
         selfCells_.resize(global.size());
         selfWindow_.resize(global.size());
@@ -36,7 +47,7 @@ void Foam::cpmGridHalo::plan(const cpm::SubDomain& sub, int margin)
         }
         return;
     }
-    homeCells_ = cpm::windowCells(g, sub, margin_);
+    subDomainCells_ = cpm::windowCells(g, sub, 0);
     window_ = cpm::windowCells(g, sub, margin_ + kCouplingReach);
     windowGrid_ = g.window(window_);
 
@@ -44,7 +55,7 @@ void Foam::cpmGridHalo::plan(const cpm::SubDomain& sub, int margin)
     std::vector<int> boxes(6*std::size_t(nProcs));
     const int mine[6] =
         {window_.lo[0], window_.lo[1], window_.lo[2], window_.hi[0], window_.hi[1], window_.hi[2]};
-    MPI_Allgather(mine, 6, MPI_INT, boxes.data(), 6, MPI_INT, MPI_COMM_WORLD);
+    MPI_Allgather(mine, 6, MPI_INT, boxes.data(), 6, MPI_INT, comm_);
 
     // this rank's OpenFOAM cells in each rank's window, in global order
     std::vector<std::vector<std::pair<std::int64_t, std::uint32_t>>> inWindowOf(nProcs);
@@ -65,7 +76,7 @@ void Foam::cpmGridHalo::plan(const cpm::SubDomain& sub, int margin)
     // who owns what of whose window: counts, then the global indices
     std::vector<int> sendCounts(nProcs), receiveCounts(nProcs), sendOffsets(nProcs), receiveOffsets(nProcs);
     for (int r = 0; r < nProcs; ++r) sendCounts[r] = r == me ? 0 : int(inWindowOf[r].size());
-    MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm_);
     int sendTotal = 0, receiveTotal = 0;
     for (int r = 0; r < nProcs; ++r)
     {
@@ -82,7 +93,7 @@ void Foam::cpmGridHalo::plan(const cpm::SubDomain& sub, int margin)
     MPI_Alltoallv
     (
         sent.data(), sendCounts.data(), sendOffsets.data(), MPI_INT64_T,
-        received.data(), receiveCounts.data(), receiveOffsets.data(), MPI_INT64_T, MPI_COMM_WORLD
+        received.data(), receiveCounts.data(), receiveOffsets.data(), MPI_INT64_T, comm_
     );
 
     const auto windowIndex = [&](std::int64_t c)
@@ -90,12 +101,20 @@ void Foam::cpmGridHalo::plan(const cpm::SubDomain& sub, int margin)
         const auto ijk = g.ijk(std::size_t(c));
         return std::uint32_t(window_.indexOf(ijk[0], ijk[1], ijk[2]));
     };
+    // every window cell must get its value from exactly one owner
+    std::vector<char> filledBy(window_.numCells(), 0);
+    label twice = -1;
+    const auto fill = [&](std::uint32_t w)
+    {
+        if (filledBy[w]++ && twice < 0) twice = globalIndex(w);
+        return w;
+    };
     selfCells_.clear();
     selfWindow_.clear();
     for (const auto& cell : inWindowOf[me])
     {
         selfCells_.push_back(cell.second);
-        selfWindow_.push_back(windowIndex(cell.first));
+        selfWindow_.push_back(fill(windowIndex(cell.first)));
     }
     std::vector<cpm::HaloLink> links;
     std::size_t filled = selfCells_.size();
@@ -107,27 +126,30 @@ void Foam::cpmGridHalo::plan(const cpm::SubDomain& sub, int margin)
         for (const auto& cell : inWindowOf[r]) link.owned.push_back(cell.second);
         for (int k = 0; k < receiveCounts[r]; ++k)
         {
-            link.halo.push_back(windowIndex(received[std::size_t(receiveOffsets[r] + k)]));
+            link.halo.push_back(fill(windowIndex(received[std::size_t(receiveOffsets[r] + k)])));
         }
         filled += link.halo.size();
         links.push_back(std::move(link));
     }
-    if (filled != window_.numCells())
+    if (filled != window_.numCells() || twice >= 0)
     {
         FatalErrorInFunction
             << "rank " << me << ": " << filled << " of the " << window_.numCells() << " cells of its window of the"
-            << " CPM grid are cells of the decomposed mesh: the mesh is not the grid" << exit(FatalError);
+            << " CPM grid are cells of the decomposed mesh"
+            << (twice >= 0 ? ", and grid cell " + std::to_string(twice) + " is on two ranks" : std::string())
+            << ": the mesh is not the grid" << exit(FatalError);
     }
-    exchange_ = cpm::mpi::HaloExchange(MPI_COMM_WORLD, std::move(links));
+    exchange_ = cpm::mpi::HaloExchange(comm_, std::move(links));
 }
 
 
-int Foam::cpmGridHalo::marginNeeded(const cpm::SubDomain& sub, const double* x, std::size_t n) const
+int Foam::cpmGridHalo::marginNeeded(const cpm::SubDomain& sub, const double* x, std::size_t n)
 {
     if (!Pstream::parRun()) return 0;
-    int need = cpm::marginNeeded(mesh_.grid(), homeCells_, margin_, !(sub == planned_), x, n), needAll = 0;
-    MPI_Allreduce(&need, &needAll, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    return needAll;
+    const bool changed = !(cpm::windowCells(mesh_.grid(), sub, 0) == subDomainCells_);
+    int mine[2] = {cpm::layersPastSubDomain(mesh_.grid(), subDomainCells_, x, n), changed ? 1 : 0}, all[2];
+    MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MAX, comm_);
+    return policy_.next(margin_, all[0], all[1] != 0);
 }
 
 

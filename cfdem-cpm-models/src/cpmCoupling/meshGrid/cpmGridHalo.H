@@ -18,6 +18,7 @@
 #include "cpm/halo.hpp"
 #include "cpm/mpi/halo_exchange.hpp"
 
+#include <mpi.h>
 #include <vector>
 
 namespace Foam
@@ -27,31 +28,36 @@ class cpmGridHalo
 {
 public:
     //- Layers past the home cells that the coupling's stencils read or
-    //  write: the trilinear corners (1) and the face differences of p and
-    //  the points of the divided model (1 more)
+    //  write: the trilinear corners, the home cell's faces for the face
+    //  differences of p (home +-1), and one more for the points of the
+    //  divided model of particles up to two cells across
     static constexpr int kCouplingReach = 2;
 
 private:
     const cpmMeshGrid& mesh_;
-    cpm::SubDomain planned_;
+    MPI_Comm comm_;                     // a duplicate: no other message can match the halo's
     int margin_ = 0;
-    cpm::CellBox homeCells_, window_;
+    cpm::MarginPolicy policy_;
+    cpm::CellBox subDomainCells_, window_;
     cpm::Grid windowGrid_;
     // own OpenFOAM cells inside the window, and their window cells
     std::vector<std::uint32_t> selfCells_, selfWindow_;
     cpm::mpi::HaloExchange exchange_;
 
 public:
-    explicit cpmGridHalo(const cpmMeshGrid& mesh);
+    explicit cpmGridHalo(const cpmMeshGrid& mesh);   // collective
+    ~cpmGridHalo();
+    cpmGridHalo(const cpmGridHalo&) = delete;
+    cpmGridHalo& operator=(const cpmGridHalo&) = delete;
 
     //- (Re)plans for the particle sub-domain with `margin` layers for
     //  particles outside it (collective)
     void plan(const cpm::SubDomain& sub, int margin);
 
-    //- The margin the points (n x 3) need over all ranks when the plan no
-    //  longer holds (a point further out, or a moved sub-domain), else 0
-    //  (collective: one integer reduction)
-    int marginNeeded(const cpm::SubDomain& sub, const double* x, std::size_t n) const;
+    //- The margin to re-plan with for the points (n x 3), or 0 when the
+    //  plan holds (cpm::MarginPolicy over all ranks; collective: one
+    //  reduction of two integers)
+    int marginNeeded(const cpm::SubDomain& sub, const double* x, std::size_t n);
 
     int margin() const { return margin_; }
     const cpm::CellBox& window() const { return window_; }

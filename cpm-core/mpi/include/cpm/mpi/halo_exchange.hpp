@@ -41,23 +41,13 @@ class HaloExchange {
   // peer (rank) order, so a run is reproducible.
   void sumIntoOwners(const double* halo, double* owner, int stride) {
     exchange(halo, stride, kSumTag, &HaloLink::halo, &HaloLink::owned);
-    for (std::size_t p = 0; p < peers_.size(); ++p) {
-      const std::vector<std::uint32_t>& cells = peers_[p].owned;
-      const double* in = receiveBuffers_[p].data();
-      for (std::size_t k = 0; k < cells.size(); ++k)
-        for (int c = 0; c < stride; ++c) owner[std::size_t(cells[k]) * stride + c] += in[k * stride + c];
-    }
+    unpack(&HaloLink::owned, owner, stride, [](double& to, double from) { to += from; });
   }
 
   // Owners' entries (in `owner`) copied to every halo copy (in `halo`).
   void copyToHalos(const double* owner, double* halo, int stride) {
     exchange(owner, stride, kCopyTag, &HaloLink::owned, &HaloLink::halo);
-    for (std::size_t p = 0; p < peers_.size(); ++p) {
-      const std::vector<std::uint32_t>& cells = peers_[p].halo;
-      const double* in = receiveBuffers_[p].data();
-      for (std::size_t k = 0; k < cells.size(); ++k)
-        for (int c = 0; c < stride; ++c) halo[std::size_t(cells[k]) * stride + c] = in[k * stride + c];
-    }
+    unpack(&HaloLink::halo, halo, stride, [](double& to, double from) { to = from; });
   }
 
   // Traffic since construction: bytes and messages this rank sent.
@@ -75,6 +65,17 @@ class HaloExchange {
  private:
   static constexpr int kSumTag = 7301, kCopyTag = 7302;
   using CellList = std::vector<std::uint32_t> HaloLink::*;
+
+  // The received values into `to` at each peer's `cells`, peer by peer.
+  template <class Op>
+  void unpack(CellList cells, double* to, int stride, Op op) {
+    for (std::size_t p = 0; p < peers_.size(); ++p) {
+      const std::vector<std::uint32_t>& list = peers_[p].*cells;
+      const double* in = receiveBuffers_[p].data();
+      for (std::size_t k = 0; k < list.size(); ++k)
+        for (int c = 0; c < stride; ++c) op(to[std::size_t(list[k]) * stride + c], in[k * stride + c]);
+    }
+  }
 
   // Sends from[send cells] to each peer, receives its [receive cells] count.
   void exchange(const double* from, int stride, int tag, CellList send, CellList receive) {
