@@ -91,14 +91,17 @@ void FixCPM::post_run()
   }
 }
 
-// Per step: the bytes and messages of the busiest rank and the mean over
-// ranks, against what the whole-grid reduction it replaced reduced on
-// every rank (kCellSumStride doubles per grid cell).
+// Per step since the fix was made: the most bytes and messages one rank
+// sent and the mean over ranks, against what the whole-grid reduction it
+// replaced reduced on every rank (kCellSumStride doubles per grid cell).
 void FixCPM::printHaloTraffic() const
 {
-  if (!halo_ || !halo_->parallel() || halo_->sums() == 0.0) return;
-  const double steps = halo_->sums();
-  double mine[2] = {halo_->bytesSent() / steps, halo_->messagesSent() / steps}, most[2], total[2];
+  if (!halo_ || !halo_->parallel()) return;
+  const double steps = haloSumsBefore_ + halo_->sums();
+  if (steps == 0.0) return;
+  double mine[2] = {(haloBytesBefore_ + halo_->bytesSent()) / steps,
+                    (haloMessagesBefore_ + halo_->messagesSent()) / steps},
+         most[2], total[2];
   MPI_Allreduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(mine, total, 2, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me != 0) return;
@@ -212,6 +215,12 @@ void FixCPM::buildStepper()
   meanDensity_ = global[2] > 0 ? global[1] / global[2] : 0.0;
   try {
     const cpm::Grid whole({gridLo_[0], gridLo_[1], gridLo_[2]}, {gridHi_[0], gridHi_[1], gridHi_[2]}, options_.cells);
+    if (halo_) {
+      haloSumsBefore_ += halo_->sums();
+      haloBytesBefore_ += halo_->bytesSent();
+      haloMessagesBefore_ += halo_->messagesSent();
+    }
+    halo_.reset();
     halo_ = std::make_unique<cfdcpm::FixCpmHalo>(world, whole);
   } catch (const std::invalid_argument &e) {
     error->all(FLERR, (std::string("fix cpm: ") + e.what()).c_str());

@@ -69,6 +69,9 @@ class FixCPM : public Fix {
   double gridLo_[3], gridHi_[3];   // grid bounds actually used
   std::unique_ptr<cpm::Stepper> stepper_;   // on this rank's window of the grid
   std::unique_ptr<cfdcpm::FixCpmHalo> halo_;
+  // the traffic of the halos before the current one (each init(), e.g. in
+  // write_restart, makes a new one), for printHaloTraffic()
+  double haloSumsBefore_ = 0.0, haloBytesBefore_ = 0.0, haloMessagesBefore_ = 0.0;
   double meanDiameter_ = 0.0, meanDensity_ = 0.0;   // the stress models' particle size and density (all atoms)
 
   // coupled mode: the per-atom arrays the CFD coupling writes
