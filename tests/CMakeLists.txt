@@ -163,8 +163,17 @@ cpm_error_test(with_nve_sphere "fix cpm integrates the particles itself: fix nve
 cpm_error_test(group_not_all "fix cpm: must act on group 'all'"
   --set EXTRA_BEFORE=group\ low\ id\ <=\ 10 --set GROUP=low --set FIX_CPM_ARGS=cells\ 4\ 4\ 8
   --set RUN_STEPS=0)
-cpm_error_test(coupled_without_arrays "fix cpm: 'gas coupled' needs the per-atom scalar 'Ksl'"
-  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ gas\ coupled)
+# `gas coupled` makes the coupling's per-atom arrays itself (the compute
+# reads one; without it: "Could not find compute reduce fix ID") ...
+cpm_box_test(liggghts_fix_cpm_coupled_makes_its_arrays integration 1
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ gas\ coupled --set RUN_STEPS=10
+  --set EXTRA_AFTER=compute\ drag\ all\ reduce\ sum\ f_Ksl\ f_uf[3]\ f_dragforce[3]
+  --expect "Loop time of" --reject "ERROR")
+# ... and a script that declares one after the fix still runs
+cpm_box_test(liggghts_fix_cpm_coupled_declared_arrays integration 1
+  --set FIX_CPM_ARGS=cells\ 4\ 4\ 8\ gas\ coupled --set RUN_STEPS=10
+  --set EXTRA_AFTER=fix\ Ksl\ all\ property/atom\ Ksl\ scalar\ yes\ no\ no\ 0
+  --expect "Loop time of" --reject "ERROR")
 # an infinite force on every atom (the walls put them back at x = xhi - r, with
 # infinite velocities): the run stops at the first step, before the collision
 # update uses the non-finite cell statistics

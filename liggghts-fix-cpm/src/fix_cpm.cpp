@@ -79,6 +79,25 @@ int FixCPM::setmask()
   return INITIAL_INTEGRATE | FINAL_INTEGRATE | POST_RUN;
 }
 
+// With `gas coupled` the fix makes the per-atom arrays the coupling writes
+// (K_i, u_f at the particle, the explicit force), as LIGGGHTS' own coupling
+// fixes do: a script need not declare them. A script that declares them
+// (before or after this fix, same ID and style) keeps working; with
+// `restart yes` their values travel in LIGGGHTS' restart files.
+void FixCPM::post_create()
+{
+  if (!options_.coupled) return;
+  struct Array { const char *name; const char *type; int values; };
+  const Array arrays[] = {{cfdcpm::kCoupledDragCoefficient, "scalar", 1},
+                          {cfdcpm::kCoupledFluidVelocity, "vector", 3},
+                          {cfdcpm::kCoupledExplicitForce, "vector", 3}};
+  for (const Array &a : arrays) {
+    if (modify->find_fix_property(a.name, "property/atom", a.type, 0, 0, style, false)) continue;
+    const char *args[] = {a.name, "all", "property/atom", a.name, a.type, "yes", "no", "no", "0.", "0.", "0."};
+    modify->add_fix_property_atom(8 + a.values, const_cast<char **>(args), style);
+  }
+}
+
 // The safeguards' totals over the run (docs/fix_cpm.md, "Output"): how
 // often the limiters acted, for a run to report next to its results.
 void FixCPM::post_run()
@@ -661,8 +680,8 @@ void FixCPM::checkCouplingProperties()
     Fix *found = modify->find_fix_property(n.name, "property/atom", n.type, 0, 0, style, false);
     if (!found) {
       std::string msg = std::string("fix cpm: 'gas coupled' needs the per-atom ") + n.type + " '" + n.name +
-                        "' (fix property/atom), which the CFD coupling defines; it is missing "
-                        "(use 'gas none' for a run without gas)";
+                        "' (fix property/atom), which the fix makes itself; another fix of that ID but of "
+                        "another kind replaced it (use 'gas none' for a run without gas)";
       error->all(FLERR, msg.c_str());
     }
     *n.target = static_cast<FixPropertyAtom *>(found);

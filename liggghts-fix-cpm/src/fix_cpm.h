@@ -36,6 +36,7 @@ class FixCPM : public Fix {
   FixCPM(class LAMMPS *, int, char **);
   ~FixCPM();
   int setmask();
+  void post_create();
   void init();
   void setup(int);
   void initial_integrate(int);
