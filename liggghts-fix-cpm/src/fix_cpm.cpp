@@ -423,11 +423,12 @@ void FixCPM::stopIfCellSumsNotFinite()
   if (halo_->parallel()) {
     const cpm::Grid &window = stepper_->grid();
     const cpm::CellBox &box = halo_->window();
+    const cpm::CellBox owned = halo_->ownedInWindow();
     count = 0;
     const double *sums = stepper_->cellSums();
     for (std::size_t c = 0; c < window.numCells() && cells.nonFiniteCells > 0; ++c) {
       const auto ijk = window.ijk(c);
-      if (!halo_->ownedInWindow().contains(ijk[0], ijk[1], ijk[2])) continue;
+      if (!owned.contains(ijk[0], ijk[1], ijk[2])) continue;
       double total = 0.0;
       for (int k = 0; k < cpm::kCellSumStride; ++k) total += sums[c * cpm::kCellSumStride + k];
       if (std::isfinite(total)) continue;

@@ -247,7 +247,8 @@ void Foam::cpmParticleCloud::pushToParticles
         const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
         forAll(p, celli) gasLocal_[kGas*celli + 7] = rho*p[celli];
     }
-    followParticles();
+    // the window was fitted to these positions in the last mapToGrid()
+    // (nothing moves the atoms between it and this push)
     halo_.toWindow(gasLocal_.data(), kGas, gasOnGrid_);
     checkGasFinite();
 
