@@ -50,6 +50,7 @@ if(CFDCPM_BUILD_TESTS)
   enable_testing()
 endif()
 
+include(cmake/CfdCpmVTK.cmake)
 add_subdirectory(cpm-core)
 if(CFDCPM_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
   add_subdirectory(bench)
@@ -66,3 +67,29 @@ endif()
 if(CFDCPM_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt")
   add_subdirectory(tests)
 endif()
+
+# ---- install: cmake --install build --prefix P (docs/build.md, "Install") --
+# P/bin, P/lib, P/include/cfd-cpm (the parts' own rules), and here: the case
+# templates, the scripts the cases call, the docs, and P/etc/cfd-cpm.sh
+# (plus a module file) that puts it all on the paths.
+install(DIRECTORY cases/ DESTINATION share/cfd-cpm/cases USE_SOURCE_PERMISSIONS
+        PATTERN "tests" EXCLUDE)
+install(PROGRAMS scripts/plot-pressure-drop.py DESTINATION share/cfd-cpm/scripts)
+install(FILES scripts/cpmFoam.sbatch DESTINATION share/cfd-cpm/scripts)
+install(DIRECTORY docs/ DESTINATION share/doc/cfd-cpm)
+install(FILES README.md DESTINATION share/doc/cfd-cpm)
+# the OpenFOAM the build used (cfdem-cpm-models sets it), for run-time
+set(_wm_project_dir "${CFDCPM_RUNTIME_WM_PROJECT_DIR}")
+if(NOT _wm_project_dir)
+  set(_wm_project_dir "/usr/share/openfoam")
+endif()
+# written at install time: the prefix is cmake --install's
+install(CODE "
+  set(CFDCPM_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
+  set(CFDCPM_VERSION \"${PROJECT_VERSION}\")
+  set(CFDCPM_WM_PROJECT_DIR \"${_wm_project_dir}\")
+  foreach(f cfd-cpm.sh modulefiles/cfd-cpm)
+    configure_file(\"${PROJECT_SOURCE_DIR}/cmake/install/\${f}.in\" \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/etc/\${f}\" @ONLY)
+    message(STATUS \"Installing: \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/etc/\${f}\")
+  endforeach()
+")

@@ -40,3 +40,15 @@ target_compile_options(cpmCouplingCheck PRIVATE -Wno-register)
 set_target_properties(cpmCouplingCheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin"
                       BUILD_RPATH "${PROJECT_BINARY_DIR}/lib;${CFDCPM_OPENFOAM_LIBDIR}")
 
+
+# ---- install (docs/build.md, "Install") ------------------------------------
+set_target_properties(cpmCoupling cpmFoam cpmCouplingCheck PROPERTIES
+                      INSTALL_RPATH "$ORIGIN/../lib;${CFDCPM_OPENFOAM_LIBDIR}")
+install(TARGETS cpmCoupling LIBRARY DESTINATION lib)
+install(TARGETS cpmFoam cpmCouplingCheck RUNTIME DESTINATION bin)
+install(FILES ${_coupling_headers} DESTINATION include/cfd-cpm/cpmCoupling)
+if(CFDCPM_OPENFOAM_MODE STREQUAL "full")
+  set(CFDCPM_RUNTIME_WM_PROJECT_DIR "${CFDCPM_OPENFOAM_DIR}" PARENT_SCOPE)
+else()
+  set(CFDCPM_RUNTIME_WM_PROJECT_DIR "/usr/share/openfoam" PARENT_SCOPE)
+endif()

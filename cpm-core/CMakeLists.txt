@@ -35,6 +35,11 @@ add_library(cpm::halo_mpi ALIAS cpm_halo_mpi)
 target_include_directories(cpm_halo_mpi INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mpi/include>)
 target_link_libraries(cpm_halo_mpi INTERFACE cpm::core)
 
+# Installed for OpenFOAM users who build the coupling with wmake against the
+# install (cfdem-cpm-models/Allwmake): the static library and the headers.
+install(TARGETS cpm_core ARCHIVE DESTINATION lib)
+install(DIRECTORY include/cpm mpi/include/cpm DESTINATION include/cfd-cpm)
+
 if(CFDCPM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

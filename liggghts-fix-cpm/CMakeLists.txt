@@ -29,9 +29,18 @@ endif()
 string(REGEX REPLACE ".*\n" "" LIGGGHTS_PREPARED_DIR "${_prep_out}")
 message(STATUS "LIGGGHTS source tree: ${LIGGGHTS_PREPARED_DIR}")
 
-# Configure the core build in the cache once; later configures reuse it.
+# VTK: the headers prepared in the cache (cmake/CfdCpmVTK.cmake); the
+# targets of the core's components come after the core's configure
+cfdcpm_vtk_targets()
+
+# Configure the core build in the cache once (again when VTK's headers
+# moved); later configures reuse it.
 set(_core_build "${LIGGGHTS_PREPARED_DIR}/build")
-if(NOT EXISTS "${_core_build}/liggghts-core-info.cmake")
+set(LIGGGHTS_VTK_INCLUDE_DIR "")
+if(EXISTS "${_core_build}/liggghts-core-info.cmake")
+  include("${_core_build}/liggghts-core-info.cmake")
+endif()
+if(NOT LIGGGHTS_VTK_INCLUDE_DIR STREQUAL CFDCPM_VTK_INCLUDE_DIR)
   message(STATUS "Configuring the LIGGGHTS core build in ${_core_build}")
   set(_launcher)
   if(CCACHE_PROGRAM)
@@ -40,7 +49,7 @@ if(NOT EXISTS "${_core_build}/liggghts-core-info.cmake")
   execute_process(
     COMMAND ${CMAKE_COMMAND} -S "${LIGGGHTS_PREPARED_DIR}" -B "${_core_build}" -G "${CMAKE_GENERATOR}"
             -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
-            -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} ${_launcher}
+            -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} ${_launcher} -DVTK_INCLUDE_DIR=${CFDCPM_VTK_INCLUDE_DIR}
     OUTPUT_QUIET RESULT_VARIABLE _cfg_rc)
   if(NOT _cfg_rc EQUAL 0)
     file(REMOVE "${_core_build}/liggghts-core-info.cmake")
@@ -63,7 +72,6 @@ add_custom_target(liggghts_core_build ALL
   USES_TERMINAL)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
-find_package(VTK 9 REQUIRED COMPONENTS ${LIGGGHTS_VTK_COMPONENTS})
 find_package(JPEG REQUIRED)
 find_package(ZLIB REQUIRED)
 
@@ -114,6 +122,7 @@ set_source_files_properties(${_ligg_style_sources} PROPERTIES
   COMPILE_OPTIONS "${LIGGGHTS_CXX_FLAGS}"
   COMPILE_DEFINITIONS "${LIGGGHTS_DEFINITIONS}")
 
+cfdcpm_vtk_targets(${LIGGGHTS_VTK_COMPONENTS})
 set(_vtk_targets ${LIGGGHTS_VTK_COMPONENTS})
 list(TRANSFORM _vtk_targets PREPEND "VTK::")
 
@@ -145,3 +154,17 @@ target_link_libraries(liggghts_bin PRIVATE liggghts_shared)
 set_target_properties(liggghts_shared PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 
 set(CFDCPM_LIGGGHTS_EXECUTABLE "$<TARGET_FILE:liggghts_bin>" PARENT_SCOPE)
+
+# ---- install (cmake --install build --prefix P; docs/build.md, "Install") --
+set_target_properties(liggghts_shared liggghts_bin PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+install(TARGETS liggghts_shared LIBRARY DESTINATION lib)
+install(TARGETS liggghts_bin RUNTIME DESTINATION bin)
+# LIGGGHTS' headers with the style lists that name ours, and our styles'
+# headers: what a wmake build of the coupling includes
+file(GLOB _ligg_headers "${LIGGGHTS_SRC}/*.h")
+foreach(hdr IN LISTS LIGGGHTS_EXTENDED_STYLE_HEADERS)
+  list(REMOVE_ITEM _ligg_headers "${LIGGGHTS_SRC}/${hdr}")
+  list(APPEND _ligg_headers "${_gen}/${hdr}")
+endforeach()
+install(FILES ${_ligg_headers} ${CPM_STYLE_HEADERS} DESTINATION include/cfd-cpm/liggghts)
+install(FILES doc/fix_cpm.txt DESTINATION share/doc/cfd-cpm)

@@ -3,16 +3,23 @@
 # Idempotent: does nothing (and needs no network) when everything is present.
 #   - adds a deb-src entry for bookworm main (needed by `apt-get source`)
 #   - apt-get installs the packages below if any is missing
+# Nothing here may conflict with what OpenFOAM and LIGGGHTS users have
+# installed: Debian's paraview, python3-paraview and liggghts (so VTK is
+# libvtk9.1 only: libvtk9-dev's python3-vtk9 conflicts with python3-paraview;
+# cmake/CfdCpmVTK.cmake). tests/integration/coexists-with-paraview.sh checks it.
 set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config dpkg-dev xz-utils bzip2
   libopenmpi-dev openmpi-bin
   libeigen3-dev libgtest-dev
-  libvtk9-dev libjpeg-dev zlib1g-dev
+  libvtk9.1 libjpeg-dev zlib1g-dev   # VTK: runtime only (cmake/CfdCpmVTK.cmake says why)
   openfoam libopenfoam openfoam-examples
   python3-numpy python3-matplotlib
 )
+
+# --list: print the packages (for tests/integration/coexists-with-paraview.sh)
+if [ "${1:-}" = "--list" ]; then echo "${PACKAGES[*]}"; exit 0; fi
 
 LOG_DIR=${CFDCPM_CACHE:-$HOME/.cache/cfd-cpm}/logs
 mkdir -p "$LOG_DIR"

@@ -25,7 +25,7 @@ add_executable(test_fix_cpm_options unit/test_fix_cpm_options.cpp)
 target_link_libraries(test_fix_cpm_options PRIVATE cpm_fix_options GTest::gtest_main)
 gtest_discover_tests(test_fix_cpm_options PROPERTIES LABELS unit)
 add_executable(test_fix_cpm_adaptor unit/test_fix_cpm_adaptor.cpp)
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOLegacy)
+cfdcpm_vtk_targets(CommonCore CommonDataModel IOLegacy)
 target_link_libraries(test_fix_cpm_adaptor PRIVATE cpm_fix_options GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy)
 gtest_discover_tests(test_fix_cpm_adaptor PROPERTIES LABELS unit)
 
@@ -181,6 +181,13 @@ cpm_error_test(non_finite_force "fix cpm: non-finite cell statistics in 16 cell(
   --set FIX_CPM_ARGS=cells\ 4\ 4\ 8 --set EXTRA_BEFORE=variable\ fx\ atom\ 1e308*1e308
   --set EXTRA_AFTER=fix\ bad\ all\ addforce\ v_fx\ 0\ 0 --set RUN_STEPS=5)
 
+# (issue 13) the set-up's packages and Debian's paraview, python3-paraview and
+# liggghts stay installed together (apt-get -s), and the build uses no file
+# of libvtk9-dev (docs/build.md, "ParaView")
+add_test(NAME setup_coexists_with_paraview
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/coexists-with-paraview.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(setup_coexists_with_paraview PROPERTIES LABELS "integration;setup" TIMEOUT 120)
+
 # ---- OpenFOAM application with LIGGGHTS in-process ------------------------
 if(TARGET cpmCouplingCheck)
   set(SMOKE_CASE "${PROJECT_SOURCE_DIR}/cases/smoke")
@@ -283,6 +290,27 @@ if(TARGET cpmFoam)
     "${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 ${_ergun} \
      && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_packed_bed_U0.05/CFD/postProcessing/pressureDrop.dat --rtol 0.03"
     REQUIRES packed_bed_U0.05)
+
+  # (issue 13) a CFDEM user's couplingProperties and LIGGGHTS run script (the
+  # shape of CFDEM's ErgunTestMPI, written from CFDEM's documented syntax;
+  # docs/cfdem-keywords.md) run unedited in DEM mode, on a uniform box mesh:
+  # the bed's pressure drop is Koch-Hill's, the file's drag (Gidaspow's
+  # default would be 17% lower), and the log says how the keywords were read
+  coupled_test(cfdem_ergun_case 1 cfdemErgun ""
+    "${CHECK_COUPLED} koch-hill postProcessing/pressureDrop.dat --U 0.01 --d 1e-3 --eps-s 0.5235988 --L 0.04 --rtol 0.05 \
+     && grep -q 'locateModel engine: the cell of a particle' log.cpmFoam \
+     && grep -q '100 particle step(s) of 1e-05 s per fluid step' log.cpmFoam")
+  # (issue 13) cmake --install into a temporary prefix; the smoke case runs
+  # from there with only P/etc/cfd-cpm.sh on the paths
+  add_test(NAME install_prefix_smoke
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/install-prefix.sh ${PROJECT_BINARY_DIR}
+            ${TEST_WORK}/install_prefix_smoke)
+  set_tests_properties(install_prefix_smoke PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
+  # CFDEM keywords cpmFoam does not have: a message that names them
+  add_test(NAME coupled_error_cfdem_keywords
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cfdem-keyword-errors.sh ${PROJECT_BINARY_DIR}/bin
+            ${TEST_WORK}/coupled_error_cfdem_keywords)
+  set_tests_properties(coupled_error_cfdem_keywords PROPERTIES LABELS "integration;errors" TIMEOUT 300)
 
   # (issue 12) any decomposition: the packed bed on 1-4 ranks, split in z, y,
   # both, 3 ranks, scotch, gives the np 1 pressure drop (to the 8 digits of

@@ -72,6 +72,23 @@ def ergun(args):
                    abs(got - expected) / expected, args.rtol)
 
 
+def koch_hill(args):
+    """A fixed bed under Koch & Hill's (2001) drag, in the form CFDEM uses
+    (Re on the diameter, F = F0 + 0.5 F3 Re): the gas's eps_f dp/dz =
+    beta u_int with u_int = U/eps_f gives dp/dz = 18 mu phi F U / d^2,
+    Re = rho U d / mu (phi = eps_s >= 0.4: F0 = 10 phi / eps_f^3, the
+    Carman-Kozeny limit)."""
+    phi, ef = args.eps_s, 1 - args.eps_s
+    if phi < 0.4:
+        fail("koch-hill: this reference is written for eps_s >= 0.4")
+    re = args.rho * args.U * args.d / args.mu
+    f = 10 * phi / ef ** 3 + 0.5 * (0.0673 + 0.212 * phi + 0.0232 / ef ** 5) * re
+    expected = 18 * args.mu * phi * f * args.U / args.d ** 2 * args.L
+    got = read_dp(args.dp)[-1][1]
+    check_relative(f"pressure drop {got:.5g} Pa vs Koch-Hill {expected:.5g} Pa (U = {args.U} m/s, Re = {re:.3g})",
+                   abs(got - expected) / expected, args.rtol)
+
+
 def block_error(path, t0, block):
     """Standard error of the time average (t >= t0) from the scatter of its
     means over blocks of `block` seconds (a bubbling bed's pressure drop is
@@ -177,6 +194,11 @@ def main():
     for k in ("--U", "--d", "--eps-s", "--L"):
         e.add_argument(k, type=float, required=True)
     e.add_argument("--rtol", type=float, default=0.05)
+    kh = sub.add_parser("koch-hill", parents=[fluid])
+    kh.add_argument("dp")
+    for k in ("--U", "--d", "--eps-s", "--L"):
+        kh.add_argument(k, type=float, required=True)
+    kh.add_argument("--rtol", type=float, default=0.05)
     w = sub.add_parser("weight")
     w.add_argument("dp")
     w.add_argument("--mass", type=float, required=True)
@@ -208,7 +230,7 @@ def main():
     s.add_argument("--last", type=int, required=True)
     s.add_argument("--first", type=int, default=1)
     args = p.parse_args()
-    {"ergun": ergun, "weight": weight, "compare": compare, "count": count, "terminal": terminal,
+    {"ergun": ergun, "koch-hill": koch_hill, "weight": weight, "compare": compare, "count": count, "terminal": terminal,
      "continuity": continuity, "thermo-steps": thermo_steps}[args.mode](args)
 
 

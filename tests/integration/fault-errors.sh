@@ -15,21 +15,7 @@
 # 6. a disk without room for the run's writes.
 set -uo pipefail
 bin=$(cd "$1" && pwd); work=$2
-here=$(cd "$(dirname "$0")" && pwd)
-cases=$(cd "$here/../../cases/tests" && pwd)
-failed=0
-# expect NAME MESSAGE [ENV=V] -- KEY=VALUE...: the settling case fails with MESSAGE in log.cpmFoam
-expect() {
-  local name=$1 message=$2; shift 2
-  local envs=()
-  while [ "$1" != -- ]; do envs+=("$1"); shift; done; shift
-  if env "${envs[@]}" bash "$here/run-coupled-case.sh" "$bin" "$cases/settling" "$work/$name" 1 endTime=0.01 "$@" \
-       > "$work/$name.out" 2>&1; then
-    echo "FAILED $name: the run did not stop"; failed=1; return
-  fi
-  if grep -qF -- "$message" "$work/$name/CFD/log.cpmFoam"; then echo "ok $name"
-  else echo "FAILED $name: missing message: $message"; tail -n 20 "$work/$name/CFD/log.cpmFoam"; failed=1; fi
-}
+. "$(dirname "$0")/lib-expect.sh"
 rm -rf "$work"; mkdir -p "$work"
 expect gas_diverges "on rank 0, time step to t = 0.0005 s, particle step 0, in the gas solver" -- inletVelocity=1e200
 expect particle_inf_script "floating-point exception (a NaN or Inf was produced) on rank 0" -- \

@@ -16,8 +16,49 @@
 #include "cpmMeshGrid.H"
 #include "cpmMpiSession.H"
 #include "dataExchangeModel.H"
-#include "locateModel.H"
 #include "../solvers/cpmFoam/patchPressure.H"
+
+namespace
+{
+// The grid cell of every point by the coupling's index arithmetic (-1 outside)
+Foam::labelList gridCells(const Foam::cpmMeshGrid& grid, const Foam::List<Foam::point>& points)
+{
+    Foam::labelList cells(points.size(), -1);
+    forAll(points, i)
+    {
+        const double x[3] = {points[i].x(), points[i].y(), points[i].z()};
+        if (grid.holds(x)) cells[i] = Foam::label(grid.grid().cellOf(x));
+    }
+    return cells;
+}
+
+// The same by OpenFOAM's fvMesh::findCell on each rank's part of the mesh,
+// combined over the ranks (what CFDEM's engine search does; slow)
+Foam::labelList searchedCells
+(
+    const Foam::fvMesh& mesh, const Foam::cpmMeshGrid& grid, const Foam::List<Foam::point>& points
+)
+{
+    using namespace Foam;
+    List<List<point>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = points;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    List<labelList> found(Pstream::nProcs());
+    forAll(all, proci)
+    {
+        found[proci].setSize(all[proci].size(), -1);
+        forAll(all[proci], i)
+        {
+            const label celli = mesh.findCell(all[proci][i]);
+            if (celli >= 0) found[proci][i] = grid.globalIndex()[celli];
+        }
+        Pstream::listCombineGather(found[proci], maxEqOp<label>());
+        Pstream::listCombineScatter(found[proci]);
+    }
+    return found[Pstream::myProcNo()];
+}
+} // namespace
 
 int main(int argc, char *argv[])
 {
@@ -30,8 +71,8 @@ int main(int argc, char *argv[])
     (
         "checkLocate",
         "N",
-        "compare the uniformGrid locate model with OpenFOAM's findCell "
-        "(engineSearch) on N random points per rank, then stop"
+        "compare the coupling's locate (the uniform grid's index arithmetic) "
+        "with OpenFOAM's findCell on N random points per rank, then stop"
     );
     argList::addOption
     (
@@ -125,12 +166,7 @@ int main(int argc, char *argv[])
                 points[i][d] = bb.min()[d] + (bb.max()[d] - bb.min()[d])*(rnd.position<label>(0, cells))/cells;
             }
         }
-        dictionary uniform, search;
-        uniform.add("locateModel", word("uniformGrid"));
-        search.add("locateModel", word("engineSearch"));
-        labelList a, b;
-        locateModel::New(uniform, mesh, grid)->locate(points, a);
-        locateModel::New(search, mesh, grid)->locate(points, b);
+        const labelList a(gridCells(grid, points)), b(searchedCells(mesh, grid, points));
         label differ = 0, onFaces = 0, inside = 0;
         forAll(points, i)
         {
@@ -160,19 +196,19 @@ int main(int argc, char *argv[])
             }
             if (!onFace && differ < 5)
             {
-                Pout<< "  point " << points[i] << ": uniformGrid " << a[i] << ", engineSearch " << b[i] << endl;
+                Pout<< "  point " << points[i] << ": uniform grid " << a[i] << ", findCell " << b[i] << endl;
             }
             onFace ? ++onFaces : ++differ;
         }
         reduce(differ, sumOp<label>());
         reduce(onFaces, sumOp<label>());
         reduce(inside, sumOp<label>());
-        Info<< "cpmCouplingCheck: locate uniformGrid vs engineSearch on " << returnReduce(n, sumOp<label>())
+        Info<< "cpmCouplingCheck: locate on the uniform grid vs findCell on " << returnReduce(n, sumOp<label>())
             << " points (" << inside << " inside): " << differ << " differ, " << onFaces
             << " on a face shared by the two cells found" << endl;
         if (differ)
         {
-            FatalErrorInFunction << "uniformGrid and engineSearch disagree" << exit(FatalError);
+            FatalErrorInFunction << "the uniform grid's cells and findCell's disagree" << exit(FatalError);
         }
         Info<< "End" << endl;
         return 0;

@@ -8,6 +8,7 @@
 # of the cache key) and configured there by liggghts-fix-cpm/CMakeLists.txt.
 # Replaces LIGGGHTS' own src/CMakeLists.txt, which needs VTK_USE_FILE (gone in
 # VTK 9) and links all of ${VTK_LIBRARIES}, including Qt targets that fail.
+# VTK comes without its CMake package (cmake/CfdCpmVTK.cmake says why).
 cmake_minimum_required(VERSION 3.18)
 project(liggghts_core C CXX)
 
@@ -26,7 +27,12 @@ set(LIGGGHTS_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel
     FiltersCore IOCore IOLegacy IOXML IOParallelXML ParallelCore ParallelMPI)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
-find_package(VTK 9 REQUIRED COMPONENTS ${LIGGGHTS_VTK_COMPONENTS})
+# VTK's headers only (a static library links nothing): liggghts-fix-cpm
+# passes the folder it prepared in the cache (cmake/CfdCpmVTK.cmake)
+set(VTK_INCLUDE_DIR "" CACHE PATH "VTK 9.1 headers (include/vtk-9.1)")
+if(NOT EXISTS "${VTK_INCLUDE_DIR}/vtkVersionMacros.h")
+  message(FATAL_ERROR "VTK_INCLUDE_DIR=${VTK_INCLUDE_DIR} holds no VTK 9 headers")
+endif()
 find_package(JPEG REQUIRED)
 
 file(GLOB all_sources RELATIVE "${LIGGGHTS_SRC}" "${LIGGGHTS_SRC}/*.cpp")
@@ -45,14 +51,12 @@ set(core_sources ${all_sources})
 list(REMOVE_ITEM core_sources ${style_dependent_sources})
 list(TRANSFORM core_sources PREPEND "${LIGGGHTS_SRC}/")
 
-set(vtk_targets ${LIGGGHTS_VTK_COMPONENTS})
-list(TRANSFORM vtk_targets PREPEND "VTK::")
-
 add_library(liggghts_core STATIC ${core_sources})
 target_compile_options(liggghts_core PRIVATE ${LIGGGHTS_CXX_FLAGS})
 target_compile_definitions(liggghts_core PRIVATE ${LIGGGHTS_DEFINITIONS})
 target_include_directories(liggghts_core PRIVATE "${LIGGGHTS_SRC}")
-target_link_libraries(liggghts_core PRIVATE MPI::MPI_CXX ${vtk_targets} JPEG::JPEG)
+target_include_directories(liggghts_core SYSTEM PRIVATE "${VTK_INCLUDE_DIR}")
+target_link_libraries(liggghts_core PRIVATE MPI::MPI_CXX JPEG::JPEG)
 
 # Tell the project what it must compile itself, and how.
 string(REPLACE ";" " " _dep "${style_dependent_sources}")
@@ -65,4 +69,5 @@ set(LIGGGHTS_EXTENDED_STYLE_HEADERS ${LIGGGHTS_EXTENDED_STYLE_HEADERS})
 set(LIGGGHTS_CXX_FLAGS ${LIGGGHTS_CXX_FLAGS})
 set(LIGGGHTS_DEFINITIONS ${LIGGGHTS_DEFINITIONS})
 set(LIGGGHTS_VTK_COMPONENTS ${LIGGGHTS_VTK_COMPONENTS})
+set(LIGGGHTS_VTK_INCLUDE_DIR \"${VTK_INCLUDE_DIR}\")
 ")

@@ -24,7 +24,8 @@ Foam::dragModel::dragModel
 {
     const dictionary props(couplingDict.subOrEmptyDict(typeName + "Props"));
     cpm::DragParameters p;
-    p.minVoidFraction = props.lookupOrDefault<scalar>("minVoidFraction", p.minVoidFraction);
+    // one floor for the mapped eps_f and the drag's (cpmCouplingSettings)
+    p.minVoidFraction = couplingDict.lookupOrDefault<scalar>("minVoidfraction", p.minVoidFraction);
     p.gidaspowSwitch = props.lookupOrDefault<scalar>("gidaspowSwitch", p.gidaspowSwitch);
     p.wenYuReSwitch = props.lookupOrDefault<scalar>("wenYuReSwitch", p.wenYuReSwitch);
     law_ = cpm::makeDragLaw(lawName, p);

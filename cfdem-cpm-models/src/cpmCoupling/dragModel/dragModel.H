@@ -4,12 +4,13 @@
     Every model is a cpm-core drag law, so the gas solver and fix cpm can
     never disagree on a drag coefficient. Selected in couplingProperties:
 
-        dragModel   GidaspowDrag;     // default
-        GidaspowDragProps { minVoidFraction 0.3; }   // optional
+        dragModel   GidaspowDrag;     // default (or CFDEM's forceModels (... GidaspowDrag))
+        GidaspowDragProps { gidaspowSwitch 0.8; }   // optional
 
     Valid names: GidaspowDrag, WenYuDrag, ErgunDrag, DiFeliceDrag,
-    KochHillDrag, BeetstraDrag. Props (all optional): minVoidFraction,
-    gidaspowSwitch, wenYuReSwitch (cpm::DragParameters).
+    KochHillDrag, BeetstraDrag. Props (all optional): gidaspowSwitch,
+    wenYuReSwitch (cpm::DragParameters). The eps_f clamp of the laws is
+    couplingProperties' minVoidfraction, the floor of the mapped eps_f.
 \*---------------------------------------------------------------------------*/
 #ifndef cpmDragModel_H
 #define cpmDragModel_H

@@ -32,6 +32,17 @@ public:
     const cpm::Grid& grid() const { return grid_; }
     std::size_t numCells() const { return grid_.numCells(); }
     const labelList& globalIndex() const { return globalIndex_; }
+
+    //- Whether the point is in the grid's box (its faces included): the
+    //  mesh's cells are the grid's, so the cell that holds it is
+    //  grid().cellOf(x), found by index arithmetic (cpmCouplingCheck
+    //  -checkLocate compares it with OpenFOAM's findCell)
+    bool holds(const double* x) const
+    {
+        bool inside = true;
+        for (int d = 0; d < 3; ++d) inside = inside && x[d] >= grid_.lo(d) && x[d] <= grid_.hi(d);
+        return inside;
+    }
 };
 
 } // End namespace Foam

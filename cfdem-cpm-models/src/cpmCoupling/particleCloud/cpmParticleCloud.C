@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "cpmFaultReport.H"
+#include "cpmCouplingSettings.H"
+#include "fvc.H"
 #include "cpm/grid.hpp"
 #include "cpm/mapping.hpp"
 
@@ -26,20 +28,22 @@ Foam::cpmParticleCloud::cpmParticleCloud
 )
 :
     mesh_(mesh),
+    settings_(cpmCouplingSettings::read(couplingDict)),
     modelType_(ModelType::A),
-    minVoidfraction_(couplingDict.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
-    logInterval_(couplingDict.lookupOrDefault<label>("logInterval", 10)),
+    pressureForce_(cpmCouplingSettings::hasExplicitForce(settings_, "gradPForce")),
+    viscousForce_(cpmCouplingSettings::hasExplicitForce(settings_, "viscForce")),
+    minVoidfraction_(settings_.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
+    logInterval_(settings_.lookupOrDefault<label>("logInterval", 10)),
     grid_(mesh),
     halo_(grid_),
-    drag_(dragModel::New(couplingDict)),
-    voidFraction_(voidFractionModel::New(couplingDict, halo_.windowGrid())),
-    locate_(locateModel::New(couplingDict, mesh, grid_)),
-    restart_(mesh.time(), couplingDict),
+    drag_(dragModel::New(settings_)),
+    voidFraction_(voidFractionModel::New(settings_, halo_.windowGrid())),
+    restart_(mesh.time(), settings_),
     exchange_
     (
         dataExchangeModel::New
         (
-            couplingDict, mesh.time().rootPath()/mesh.time().globalCaseName(), restart_.particleFile(mesh.time())
+            settings_, mesh.time().rootPath()/mesh.time().globalCaseName(), restart_.particleFile(mesh.time())
         )
     ),
     particleSteps_(1),
@@ -59,14 +63,18 @@ Foam::cpmParticleCloud::cpmParticleCloud
         // docs/cpmFoam.md "Choices": grad p at the particles from the cell
         // values (Gauss, interpolated trilinearly) or from the face
         // differences of p, interpolated as fix cpm interpolates grad p_s
-        const word where(couplingDict.lookupOrDefault<word>("pressureGradientAtParticles", "cell"));
+        const word where(settings_.lookupOrDefault<word>("pressureGradientAtParticles", "cell"));
         if (where == "face") facePressureGradient_ = true;
         else if (where != "cell")
             FatalIOErrorInFunction(couplingDict)
                 << "pressureGradientAtParticles " << where << " is not valid: use cell or face"
                 << exit(FatalIOError);
+        if (facePressureGradient_ && viscousForce_)
+            FatalIOErrorInFunction(couplingDict)
+                << "viscForce needs pressureGradientAtParticles cell (the face gradient is of p alone)"
+                << exit(FatalIOError);
     }
-    const word type(couplingDict.get<word>("modelType"));
+    const word type(settings_.get<word>("modelType"));
     if (type == "A") modelType_ = ModelType::A;
     else if (type == "B") modelType_ = ModelType::B;
     else
@@ -87,6 +95,16 @@ Foam::cpmParticleCloud::cpmParticleCloud
         FatalErrorInFunction
             << "the fluid time step " << dtFluid << " s is not a whole multiple of the"
             << " LIGGGHTS time step " << dtParticle << " s" << exit(FatalError);
+    }
+    // CFDEM's couplingInterval: the DEM steps per coupling step, which
+    // cpmFoam takes from the two time steps; a file that says it must agree
+    if (settings_.found("couplingInterval") && settings_.get<label>("couplingInterval") != particleSteps_)
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "couplingInterval " << settings_.get<label>("couplingInterval") << " (particle steps per coupling"
+            << " step) but the fluid time step " << dtFluid << " s is " << particleSteps_ << " LIGGGHTS steps of "
+            << dtParticle << " s: set deltaT in system/controlDict to couplingInterval x the LIGGGHTS timestep"
+            << exit(FatalIOError);
     }
     checkCpmGridIsMesh();
     {
@@ -161,7 +179,8 @@ void Foam::cpmParticleCloud::followParticles()
 // checks its window, and all stop with the first bad cell (global index).
 void Foam::cpmParticleCloud::checkGasFinite() const
 {
-    static const char* const names[kGas] = {"U", "U", "U", "grad p", "grad p", "grad p", "voidfraction", "p"};
+    static const char* const names[kGas] =
+        {"U", "U", "U", "grad p (or div tau)", "grad p (or div tau)", "grad p (or div tau)", "voidfraction", "p"};
     const auto bad = std::find_if_not(gasOnGrid_.begin(), gasOnGrid_.end(), [](double v) { return std::isfinite(v); });
     label first = labelMax;
     if (bad != gasOnGrid_.end())
@@ -230,6 +249,16 @@ void Foam::cpmParticleCloud::pushToParticles
 {
     // grad p is kinematic (p/rho_f), as in OpenFOAM's incompressible solvers
     const scalar rho = fluid_.density;
+    // slots 3-5: minus the explicit force per particle volume [Pa/m]
+    // (gradPForce: grad p; viscForce: - div tau, tau of the interstitial u_f
+    // as in the gas's momentum equation, the same as CFDEM's viscForce)
+    tmp<volVectorField> divTau;
+    if (viscousForce_)
+    {
+        const dimensionedScalar nu("nu", dimViscosity, fluid_.viscosity/rho);
+        // discretised as the gas's own stress term (its fvSchemes entries)
+        divTau = fvc::laplacian(nu, U) + fvc::div(nu*dev2(T(fvc::grad(U))), "div(((pressureWeight*nu)*dev2(T(grad(U)))))");
+    }
     gasLocal_.resize(kGas*mesh_.nCells());
     forAll(U, celli)
     {
@@ -237,7 +266,8 @@ void Foam::cpmParticleCloud::pushToParticles
         for (direction d = 0; d < 3; ++d)
         {
             v[d] = U[celli][d];
-            v[3 + d] = rho*gradp[celli][d];
+            v[3 + d] = pressureForce_ ? rho*gradp[celli][d] : 0.0;
+            if (viscousForce_) v[3 + d] -= rho*divTau()[celli][d];
         }
         v[6] = voidfraction[celli];
         v[7] = 0;
@@ -265,7 +295,7 @@ void Foam::cpmParticleCloud::pushToParticles
         const cpm::ParticleStencil s = cpm::computeStencil(g, atoms.position.at(i));
         double gas[kGas];
         cpm::interpolateFixed<kGas>(g, s, gasOnGrid_.data(), gas);   // docs/model.md section 4
-        if (facePressureGradient_)
+        if (facePressureGradient_ && pressureForce_)
         {
             const cpm::Vec3 gradP = cpm::interpolateFaceVector(g, s, faceGradient);
             for (direction d = 0; d < 3; ++d) gas[3 + d] = gradP[d];
@@ -287,7 +317,7 @@ void Foam::cpmParticleCloud::pushToParticles
         for (direction d = 0; d < 3; ++d)
         {
             uf[d] = gas[d];
-            force[d] = modelType_ == ModelType::A ? -volume*gas[3 + d] : 0.0;   // docs/model.md section 2
+            force[d] = -volume*gas[3 + d];   // docs/model.md section 2 (0 without explicit forces)
         }
         if (modelType_ == ModelType::B) K /= std::max(gas[6], minVoidfraction_);
         atoms.dragCoefficient[i] = K;
@@ -322,18 +352,11 @@ void Foam::cpmParticleCloud::mapToGrid
     const std::size_t n = atoms.size();
     // members, not locals: no allocation in a step with as many atoms as the last
     perParticle_.resize(kMapped*n);
-    where_.setSize(label(n));
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const double* x = atoms.position.at(i);
-        where_[i] = point(x[0], x[1], x[2]);
-    }
-    locate_->locate(where_, cellOfParticle_);
     label outside = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
         double* out = &perParticle_[kMapped*i];
-        if (cellOfParticle_[i] < 0)   // counted, not mapped
+        if (!grid_.holds(atoms.position.at(i)))   // counted, not mapped
         {
             ++outside;
             std::fill(out, out + kMapped, 0.0);

@@ -2,8 +2,9 @@
     CFD-CPM: cpmParticleCloud -- the particles as the gas solver sees them.
 
     Holds the in-process LIGGGHTS (dataExchangeModel) and the model families
-    (dragModel, voidFractionModel, locateModel) selected in
-    constant/couplingProperties, and does one coupling step:
+    (dragModel, voidFractionModel) selected in constant/couplingProperties
+    (in cpmFoam's keywords or CFDEM's: cpmCouplingSettings), and does one
+    coupling step:
 
       1. gas fields (u_f, grad p, eps_f) onto this rank's window of the CPM
          grid, from the ranks that own its cells (cpmGridHalo);
@@ -15,6 +16,8 @@
 
     Model A: K_i = V_i beta/eps_s, explicit force -V_i grad p (docs/model.md section 2);
     Model B: K_i / eps_f, no explicit pressure force (as CFDEM's modelType B).
+    The explicit forces are CFDEM's gradPForce (-V_i grad p) and viscForce
+    (V_i div tau), Model A's default being gradPForce alone.
 \*---------------------------------------------------------------------------*/
 #ifndef cpmParticleCloud_H
 #define cpmParticleCloud_H
@@ -24,7 +27,6 @@
 #include "cpmGridHalo.H"
 #include "dragModel.H"
 #include "voidFractionModel.H"
-#include "locateModel.H"
 #include "dataExchangeModel.H"
 #include "cpmRestart.H"
 #include "cpm/collision.hpp"   // cpm::FaceVectorField
@@ -43,7 +45,10 @@ public:
 
 private:
     const fvMesh& mesh_;
+    const dictionary settings_;         // couplingProperties in cpmFoam's keywords
     ModelType modelType_;
+    bool pressureForce_;                // gradPForce: -V_i grad p on each particle
+    bool viscousForce_;                 // viscForce: V_i div tau on each particle
     cpm::FluidProperties fluid_;
     scalar minVoidfraction_;
     label logInterval_;
@@ -51,19 +56,16 @@ private:
     cpmGridHalo halo_;                  // before voidFraction_: its window grid is the models'
     autoPtr<dragModel> drag_;
     autoPtr<voidFractionModel> voidFraction_;
-    autoPtr<locateModel> locate_;
     cpmRestart restart_;                // before exchange_: it names the file to resume from
     autoPtr<dataExchangeModel> exchange_;
     label particleSteps_;   // particle steps per coupling step
 
     // Work buffers, kept between steps so that a step allocates nothing
-    std::vector<double> gasLocal_;      // 8 per local cell: u_f, grad p [Pa/m], eps_f, 0
+    std::vector<double> gasLocal_;      // 8 per local cell: u_f, grad p - div tau [Pa/m], eps_f, p or 0
     std::vector<double> gasOnGrid_;     // the same on this rank's window of the grid
     std::vector<double> perParticle_;   // 8 per atom: V, K, K u, V u
     std::vector<double> cellSums_;      // 8 per window cell
     std::vector<double> ownerSums_;     // 8 per local cell: the totals
-    List<point> where_;                 // atom positions, for the locate model
-    labelList cellOfParticle_;          // its answer
 
     // bookkeeping for the log
     double initialParticles_, lostParticles_;
@@ -97,7 +99,6 @@ public:
 
     ModelType modelType() const { return modelType_; }
     const cpmMeshGrid& grid() const { return grid_; }
-    const locateModel& locate() const { return locate_(); }
     dataExchangeModel& exchange() { return exchange_(); }
     double totalParticles() const { return exchange_->totalParticles(); }
 

@@ -8,7 +8,7 @@
 namespace Foam
 {
 
-class centre : public voidFractionModel
+class centreVoidFraction : public voidFractionModel
 {
 public:
     TypeName("centre");
@@ -28,7 +28,7 @@ public:
     }
 };
 
-defineTypeNameAndDebug(centre, 0);
-addToRunTimeSelectionTable(voidFractionModel, centre, dictionary);
+defineTypeNameAndDebug(centreVoidFraction, 0);
+addToRunTimeSelectionTable(voidFractionModel, centreVoidFraction, dictionary);
 
 } // End namespace Foam

@@ -10,7 +10,7 @@
 namespace Foam
 {
 
-class divided : public voidFractionModel
+class dividedVoidFraction : public voidFractionModel
 {
 public:
     TypeName("divided");
@@ -42,7 +42,7 @@ public:
     }
 };
 
-defineTypeNameAndDebug(divided, 0);
-addToRunTimeSelectionTable(voidFractionModel, divided, dictionary);
+defineTypeNameAndDebug(dividedVoidFraction, 0);
+addToRunTimeSelectionTable(voidFractionModel, dividedVoidFraction, dictionary);
 
 } // End namespace Foam

@@ -9,7 +9,7 @@
 namespace Foam
 {
 
-class trilinear : public voidFractionModel
+class trilinearVoidFraction : public voidFractionModel
 {
 public:
     TypeName("trilinear");
@@ -38,7 +38,7 @@ public:
     }
 };
 
-defineTypeNameAndDebug(trilinear, 0);
-addToRunTimeSelectionTable(voidFractionModel, trilinear, dictionary);
+defineTypeNameAndDebug(trilinearVoidFraction, 0);
+addToRunTimeSelectionTable(voidFractionModel, trilinearVoidFraction, dictionary);
 
 } // End namespace Foam

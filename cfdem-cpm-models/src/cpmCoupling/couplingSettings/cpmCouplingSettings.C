@@ -1,0 +1,322 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: cpmCouplingSettings (see cpmCouplingSettings.H). The table of
+    every keyword is docs/cfdem-keywords.md; keep the two in step.
+\*---------------------------------------------------------------------------*/
+#include "cpmCouplingSettings.H"
+#include "dragModel.H"
+
+#include <sstream>
+#include <string>
+
+namespace
+{
+using namespace Foam;
+
+// Every message says where the table is.
+void stop(const dictionary& dict, const std::string& what)
+{
+    FatalIOErrorInFunction(dict) << what.c_str() << " (docs/cfdem-keywords.md)" << exit(FatalIOError);
+}
+
+std::string joined(const wordList& names)
+{
+    std::string s;
+    for (const word& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+// cpmFoam's own top-level keywords (docs/cpmFoam.md)
+const wordList ownKeys
+{
+    "modelType", "particleMode", "dragModel", "explicitForces", "voidFractionModel", "dataExchangeModel",
+    "minVoidfraction", "couplingInterval", "pressureDropPatches", "extrapolatedPressurePatches",
+    "pressureGradientAtParticles", "logInterval", "keepRestarts"
+};
+
+// CFDEM's selections whose values name what cpmFoam does anyway: value -> what it means here
+struct SameAsCfdem
+{
+    const char* key;
+    wordList values;
+    const char* meaning;   // printed once, when the keyword is present
+};
+const SameAsCfdem sameAsCfdem[] =
+{
+    {"meshMotionModel", {"noMeshMotion"}, "the mesh does not move"},
+    {"regionModel", {"allRegion"}, "the coupling covers the whole mesh"},
+    {"IOModel", {"off", "basicIO", "sophIO"},
+     "cpmFoam writes no particle fields into the time folders: the LIGGGHTS script's dumps are the particle output"},
+    {"probeModel", {"off"}, "no particle probes"},
+    {"averagingModel", {"dense"}, "U_s is the volume-weighted mean particle velocity of a cell, as CFDEM's dense"},
+    {"clockModel", {"off", "standardClock"}, "the progress line of log.cpmFoam has the wall-time split"},
+    {"smoothingModel", {"off"}, "no smoothing of the mapped fields"},
+    {"locateModel", {"engine", "standard", "turboEngine", "turboEngineM2M", "uniformGrid", "engineSearch"},
+     "the cell of a particle is the cell of the uniform grid that holds its centre, the one a mesh search finds"
+     " (cpmCouplingCheck -checkLocate compares the two)"},
+};
+
+// Keys of a selected model's Props that name the solver's fields, with cpmFoam's names
+struct FieldName { const char* key; const char* field; };
+const FieldName fieldNames[] =
+{
+    {"velFieldName", "U"}, {"velocityFieldName", "U"}, {"voidfractionFieldName", "voidfraction"},
+    {"pFieldName", "p"}, {"granVelFieldName", "Us"}, {"UsFieldName", "Us"}, {"densityFieldName", "rho"}
+};
+
+// A selected model's Props: the field names must be cpmFoam's, the CFDEM
+// switches must say what cpmFoam does, any other key must be in own.
+void checkProps(const dictionary& props, const word& model, const wordList& own)
+{
+    for (const entry& e : props)
+    {
+        const word& key = e.keyword();
+        if (own.found(key)) continue;
+        bool known = false;
+        for (const FieldName& f : fieldNames)
+        {
+            if (key != f.key) continue;
+            known = true;
+            const word name(props.get<word>(key));
+            if (name != f.field)
+            {
+                stop(props, model + "Props: " + key + " \"" + name + "\": cpmFoam's field is " + f.field
+                     + " (its fields cannot be renamed)");
+            }
+        }
+        if (known || key == "verbose") continue;
+        if (key == "interpolation")
+        {
+            if (!props.get<bool>(key))
+                stop(props, model + "Props: interpolation false: cpmFoam always interpolates the gas fields to"
+                     " the particles trilinearly (remove the entry)");
+            continue;
+        }
+        if (key == "implForceDEM")
+        {
+            if (!props.get<bool>(key))
+                stop(props, model + "Props: implForceDEM false: cpmFoam's drag is always implicit in the particle"
+                     " step (LIGGGHTS' couple/cfd/force/implicit, or fix cpm); remove the entry");
+            continue;
+        }
+        if (key == "treatForceExplicit")
+        {
+            if (props.get<bool>(key))
+                stop(props, model + "Props: treatForceExplicit true: cpmFoam couples the drag implicitly"
+                     " (remove the entry)");
+            continue;
+        }
+        if (key == "minVoidFraction")
+        {
+            stop(props, model + "Props: minVoidFraction: the one voidfraction floor is minVoidfraction in"
+                 " couplingProperties (it floors the mapped voidfraction, and so the drag's)");
+        }
+        wordList valid(own);
+        for (const FieldName& f : fieldNames) valid.append(word(f.key));
+        valid.append(wordList{"interpolation", "verbose", "implForceDEM", "treatForceExplicit"});
+        stop(props, model + "Props: unknown keyword " + key + "; valid: " + joined(valid));
+    }
+}
+
+// forceModels: one drag law, and the explicit forces gradPForce and viscForce
+void translateForceModels(const dictionary& in, dictionary& out, const word& modelType)
+{
+    const wordList drags(dragModel::dictionaryConstructorTablePtr_->sortedToc());
+    wordList explicitForces;
+    if (!in.found("forceModels"))
+    {
+        // cpmFoam's default: Model A puts -V grad p on the particles, Model B none
+        if (!in.found("explicitForces") && modelType == "A") explicitForces.append("gradPForce");
+        if (!in.found("explicitForces")) out.set("explicitForces", explicitForces);
+        return;
+    }
+    const wordList listed(in.get<wordList>("forceModels"));
+    word drag;
+    for (const word& name : listed)
+    {
+        if (drags.found(name))
+        {
+            if (!drag.empty()) stop(in, "forceModels: two drag laws, " + drag + " and " + name + ": keep one");
+            drag = name;
+        }
+        else if (name == "gradPForce" || name == "viscForce")
+        {
+            explicitForces.append(name);
+        }
+        else if (name == "Archimedes" || name == "ArchimedesIB")
+        {
+            stop(in, "forceModels: " + name + ": buoyancy is part of gradPForce here (the gas pressure"
+                 " gradient at the particle); remove " + name);
+        }
+        else if (name == "noDrag")
+        {
+            stop(in, "forceModels: noDrag: cpmFoam couples through the drag; to decouple, run LIGGGHTS alone");
+        }
+        else
+        {
+            stop(in, "forceModels: " + name + " is a force model cpmFoam does not have; it has the drag laws "
+                 + joined(drags) + " and the explicit forces gradPForce, viscForce");
+        }
+    }
+    if (drag.empty()) stop(in, "forceModels lists no drag law: add one of " + joined(drags));
+    if (in.found("dragModel") && in.get<word>("dragModel") != drag)
+    {
+        stop(in, "dragModel " + in.get<word>("dragModel") + " and forceModels' " + drag + " disagree: keep one");
+    }
+    if (in.found("explicitForces")) stop(in, "explicitForces and forceModels: keep one");
+    out.remove("forceModels");
+    out.set("dragModel", drag);
+    out.set("explicitForces", explicitForces);
+    for (const word& f : explicitForces) checkProps(in.subOrEmptyDict(f + "Props"), f, wordList());
+}
+
+void translateMomentumCoupling(const dictionary& in, dictionary& out)
+{
+    if (!in.found("momCoupleModels")) return;
+    for (const word& name : in.get<wordList>("momCoupleModels"))
+    {
+        if (name != "implicitCouple")
+        {
+            stop(in, "momCoupleModels: " + name + ": cpmFoam couples the drag implicitly (-fvm::Sp(Ksl, U) in the gas,"
+                 " implicit in the particle step): use (implicitCouple)");
+        }
+    }
+    checkProps(in.subOrEmptyDict("implicitCoupleProps"), "implicitCouple", wordList());
+    out.remove("momCoupleModels");
+}
+
+// dataExchangeModel twoWayMPI { liggghtsPath } is cpmFoam's liggghtsInProcess { liggghtsScript }
+void translateDataExchange(const dictionary& in, dictionary& out)
+{
+    const word model(in.lookupOrDefault<word>("dataExchangeModel", "liggghtsInProcess"));
+    if (model == "liggghtsInProcess")
+    {
+        checkProps(in.subOrEmptyDict("liggghtsInProcessProps"), model, wordList{"liggghtsScript"});
+        return;
+    }
+    if (model != "twoWayMPI")
+    {
+        stop(in, "dataExchangeModel " + model + ": cpmFoam runs LIGGGHTS as a library in its own MPI processes,"
+             " as CFDEM's twoWayMPI: use twoWayMPI (or liggghtsInProcess)");
+    }
+    const dictionary& props = in.subDict("twoWayMPIProps");
+    checkProps(props, model, wordList{"liggghtsPath", "maxNumberOfParticles"});
+    dictionary own;
+    own.add("liggghtsScript", props.get<fileName>("liggghtsPath"));
+    out.set("dataExchangeModel", word("liggghtsInProcess"));
+    out.set("liggghtsInProcessProps", own);
+    out.remove("twoWayMPIProps");
+}
+
+// the voidfraction model's Props: CFDEM's alphaMin is cpmFoam's minVoidfraction
+void translateVoidFraction(const dictionary& in, dictionary& out)
+{
+    const word model(in.lookupOrDefault<word>("voidFractionModel", "trilinear"));
+    const dictionary props(in.subOrEmptyDict(model + "Props"));
+    for (const char* unity : {"scaleUpVol", "weight", "porosity"})
+    {
+        if (props.found(unity) && props.get<scalar>(unity) != 1)
+        {
+            stop(props, model + "Props: " + unity + " " + std::to_string(props.get<scalar>(unity))
+                 + ": cpmFoam maps each particle's own volume (only 1 is valid)");
+        }
+    }
+    checkProps(props, model, wordList{"alphaMin", "scaleUpVol", "weight", "porosity"});
+    if (!props.found("alphaMin")) return;
+    const scalar alphaMin = props.get<scalar>("alphaMin");
+    if (in.found("minVoidfraction") && in.get<scalar>("minVoidfraction") != alphaMin)
+    {
+        stop(in, "minVoidfraction " + std::to_string(in.get<scalar>("minVoidfraction")) + " and " + model
+             + "Props' alphaMin " + std::to_string(alphaMin) + " are the same floor: keep one");
+    }
+    out.set("minVoidfraction", alphaMin);
+}
+
+// CFDEM selections that are what cpmFoam does anyway; any other value is
+// a CFDEM model cpmFoam does not have
+void translateSameAsCfdem(const dictionary& in, dictionary& out)
+{
+    for (const SameAsCfdem& s : sameAsCfdem)
+    {
+        if (!in.found(s.key)) continue;
+        const word value(in.get<word>(s.key));
+        if (!s.values.found(value))
+        {
+            stop(in, std::string(s.key) + " " + value + " is not available in cpmFoam: valid " + joined(s.values)
+                 + " (" + s.meaning + ")");
+        }
+        if (value != "off") Info<< "cpmCouplingSettings: " << s.key << " " << value << ": " << s.meaning << endl;
+        out.remove(s.key);
+    }
+    if (in.found("liggghtsCommandModels"))
+    {
+        for (const word& name : in.get<wordList>("liggghtsCommandModels"))
+        {
+            if (name != "runLiggghts")
+                stop(in, "liggghtsCommandModels: " + name + ": cpmFoam only runs the particle steps (runLiggghts);"
+                     " put other commands in the LIGGGHTS script");
+        }
+        out.remove("liggghtsCommandModels");
+    }
+    if (in.found("turbulenceModelType"))
+    {
+        Info<< "cpmCouplingSettings: turbulenceModelType: cpmFoam's gas is laminar" << endl;
+        out.remove("turbulenceModelType");
+    }
+    if (in.found("checkPeriodicCells"))
+    {
+        if (in.get<bool>("checkPeriodicCells"))
+            stop(in, "checkPeriodicCells true: the CPM grid has walls, not periodic faces");
+        out.remove("checkPeriodicCells");
+    }
+}
+
+// Any key left must be cpmFoam's, or a Props dictionary (CFDEM files carry
+// Props of models they do not select; those are not read)
+void checkNothingUnknown(const dictionary& in)
+{
+    wordList cfdem{"forceModels", "momCoupleModels", "liggghtsCommandModels", "turbulenceModelType",
+                   "checkPeriodicCells"};
+    for (const SameAsCfdem& s : sameAsCfdem) cfdem.append(word(s.key));
+    for (const entry& e : in)
+    {
+        const word& key = e.keyword();
+        if (ownKeys.found(key) || cfdem.found(key)) continue;
+        if (e.isDict() && key.size() > 5 && key.compare(key.size() - 5, 5, "Props") == 0) continue;
+        if (key == "FoamFile") continue;
+        stop(in, "unknown keyword " + key + " in couplingProperties; cpmFoam's keywords: " + joined(ownKeys)
+             + "; CFDEM's it reads: " + joined(cfdem) + ", twoWayMPIProps and the models' Props");
+    }
+}
+} // namespace
+
+
+Foam::dictionary Foam::cpmCouplingSettings::read(const dictionary& couplingProperties)
+{
+    const dictionary& in = couplingProperties;
+    checkNothingUnknown(in);
+    dictionary out(in);
+    word modelType(in.get<word>("modelType"));
+    if (modelType == "Bfull")
+    {
+        stop(in, "modelType Bfull: cpmFoam has A and B (B puts the whole pressure gradient in the gas equation)");
+    }
+    translateForceModels(in, out, modelType);
+    translateMomentumCoupling(in, out);
+    translateDataExchange(in, out);
+    translateVoidFraction(in, out);
+    translateSameAsCfdem(in, out);
+    const word drag(out.lookupOrDefault<word>("dragModel", "GidaspowDrag"));
+    checkProps(in.subOrEmptyDict(drag + "Props"), drag, wordList{"gidaspowSwitch", "wenYuReSwitch"});
+    for (const word& f : out.get<wordList>("explicitForces"))
+    {
+        if (f != "gradPForce" && f != "viscForce")
+            stop(in, "explicitForces: " + f + " is not valid: gradPForce, viscForce");
+    }
+    return out;
+}
+
+
+bool Foam::cpmCouplingSettings::hasExplicitForce(const dictionary& settings, const word& force)
+{
+    return settings.get<wordList>("explicitForces").found(force);
+}

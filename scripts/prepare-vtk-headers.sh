@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Prepare VTK 9.1's headers in the cache (idempotent), without installing
+# Debian's libvtk9-dev.
+#
+#   prepare-vtk-headers.sh CACHE_DIR
+#
+# Why: libvtk9-dev depends on python3-vtk9, which conflicts with ParaView's
+# python3-paraview (what `apt install paraview` brings, and Debian's liggghts
+# recommends ParaView). Installing libvtk9-dev would remove the user's
+# ParaView Python; installing ParaView later would remove libvtk9-dev and
+# break the next build. So the build uses VTK's runtime libraries
+# (libvtk9.1, which coexists with ParaView) and the headers of libvtk9-dev
+# taken from its .deb into the cache (apt-get download + dpkg-deb -x), as the
+# OpenFOAM headers come from the openfoam source package (docs/build.md).
+# The .deb is the one of the installed libvtk9.1's version, so headers and
+# libraries always match. The last line printed on stdout is the folder
+# whose include/vtk-9.1 is the include path.
+set -euo pipefail
+
+CACHE_DIR=$1
+log() { echo "[vtk-prepare] $*" >&2; }
+die() { echo "[vtk-prepare] ERROR: $*" >&2; exit 1; }
+
+version=$(dpkg-query -W -f='${Version}' libvtk9.1 2>/dev/null) \
+  || die "libvtk9.1 (VTK's runtime libraries) is not installed: scripts/setup-deps.sh installs it"
+mkdir -p "$CACHE_DIR/downloads"
+exec 9>"$CACHE_DIR/.vtk-prepare.lock"
+flock 9
+
+dest="$CACHE_DIR/vtk-headers-$(echo "$version" | tr -c 'A-Za-z0-9.+\n' '_')"
+if [ -f "$dest/.prepared" ]; then echo "$dest"; exit 0; fi
+
+deb=$(ls "$CACHE_DIR"/downloads/libvtk9-dev_*.deb 2>/dev/null | grep -F "_$(echo "$version" | sed 's/^[0-9]*://')_" | head -n 1 || true)
+if [ -z "$deb" ]; then
+  log "fetching libvtk9-dev=$version with apt-get download (not installed)"
+  ( cd "$CACHE_DIR/downloads" && apt-get download "libvtk9-dev=$version" >&2 ) \
+    || die "apt-get download libvtk9-dev=$version failed (is the package list current? apt-get update)"
+  deb=$(ls "$CACHE_DIR"/downloads/libvtk9-dev_*.deb | grep -F "_$(echo "$version" | sed 's/^[0-9]*://')_" | head -n 1)
+fi
+
+log "extracting the headers of $(basename "$deb") into $dest"
+tmp=$(mktemp -d "$CACHE_DIR/.vtk-tmp.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+dpkg-deb -x "$deb" "$tmp/deb"
+[ -f "$tmp/deb/usr/include/vtk-9.1/vtkXMLUnstructuredGridWriter.h" ] || die "$deb holds no usr/include/vtk-9.1"
+mkdir -p "$tmp/out/include"
+mv "$tmp/deb/usr/include/vtk-9.1" "$tmp/out/include/"
+echo "$version" > "$tmp/out/version"
+touch "$tmp/out/.prepared"
+rm -rf "$dest"; mv "$tmp/out" "$dest"
+log "done"
+echo "$dest"

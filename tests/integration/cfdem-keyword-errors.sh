@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# CFDEM keywords cpmFoam does not have stop the run before the first step,
+# with a message that names the keyword and what to use instead (issue 13;
+# docs/cfdem-keywords.md):
+#   cfdem-keyword-errors.sh BIN_DIR WORK
+set -uo pipefail
+bin=$(cd "$1" && pwd); work=$2
+. "$(dirname "$0")/lib-expect.sh"
+rm -rf "$work"; mkdir -p "$work"
+props=CFD/constant/couplingProperties
+expect unknown_keyword "unknown keyword couplingIntervall in couplingProperties" -- \
+  "edit=$props:\$a couplingIntervall 1;"
+expect force_model_missing "forceModels: MeiLift is a force model cpmFoam does not have" -- \
+  "edit=$props:\$a forceModels (GidaspowDrag MeiLift);"
+expect two_drag_laws "forceModels: two drag laws, GidaspowDrag and KochHillDrag" -- \
+  "edit=$props:\$a forceModels (GidaspowDrag KochHillDrag);"
+expect drag_disagrees "dragModel GidaspowDrag and forceModels' KochHillDrag disagree" -- \
+  "edit=$props:\$a forceModels (KochHillDrag gradPForce);"
+expect archimedes "forceModels: Archimedes: buoyancy is part of gradPForce" -- \
+  "edit=$props:\$a forceModels (GidaspowDrag Archimedes);"
+expect coupling_interval "couplingInterval 7 (particle steps per coupling step) but the fluid time step" -- \
+  "edit=$props:\$a couplingInterval 7;"
+expect explicit_couple "momCoupleModels: explicitCouple: cpmFoam couples the drag implicitly" -- \
+  "edit=$props:\$a momCoupleModels (explicitCouple);"
+expect data_exchange "dataExchangeModel twoWayFiles: cpmFoam runs LIGGGHTS as a library" -- \
+  "edit=$props:s/^dataExchangeModel .*/dataExchangeModel twoWayFiles;/"
+expect locate_ib "locateModel engineIB is not available in cpmFoam: valid engine" -- \
+  "edit=$props:\$a locateModel engineIB;"
+expect field_name "KochHillDragProps: velFieldName \"Uf\": cpmFoam's field is U" -- \
+  "edit=$props:s/^dragModel .*/forceModels (KochHillDrag gradPForce); KochHillDragProps { velFieldName \"Uf\"; }/"
+expect scale_up_vol "dividedProps: scaleUpVol 1.200000: cpmFoam maps each particle's own volume" -- \
+  "edit=$props:s/^voidFractionModel .*/voidFractionModel divided; dividedProps { scaleUpVol 1.2; }/"
+expect drag_floor "GidaspowDragProps: minVoidFraction: the one voidfraction floor is minVoidfraction" -- \
+  "edit=$props:\$a GidaspowDragProps { minVoidFraction 0.35; }"
+expect floor_twice "minVoidfraction 0.300000 and dividedProps' alphaMin 0.250000 are the same floor" -- \
+  "edit=$props:s/^voidFractionModel .*/voidFractionModel divided; dividedProps { alphaMin 0.25; } minVoidfraction 0.3;/"
+expect average_dilute "averagingModel dilute is not available in cpmFoam: valid dense" -- \
+  "edit=$props:\$a averagingModel dilute;"
+exit $failed
