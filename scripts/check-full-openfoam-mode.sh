@@ -4,6 +4,12 @@
 # Debian's binaries and the cached source-package headers, configures and
 # builds CFD-CPM against it through WM_PROJECT_DIR, and runs cpmFoam's smoke
 # check (cpmCouplingCheck) on 2 ranks with that WM_PROJECT_DIR.
+# Then the wmake way an OpenFOAM user builds applications: OpenFOAM's
+# environment as its etc/bashrc sets it (wmake's tools built from the source
+# package's wmake/), the CMake build installed into a prefix (its
+# etc/cfd-cpm.sh sourced), and cfdem-cpm-models/Allwmake (Make/files,
+# Make/options) into $FOAM_USER_LIBBIN and $FOAM_USER_APPBIN; the wmake
+# binaries run the smoke check on 2 ranks and a short coupled run.
 #   scripts/check-full-openfoam-mode.sh [WORKDIR]     (default /tmp/cfdcpm-fullfoam)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -30,4 +36,33 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 CFDCPM_MPIRUN_ARGS=--oversubscribe bash "$root/cases/common/run-app.sh" 2 "$work/build/bin/cpmCouplingCheck" \
   || { tail -n 30 log.cpmCouplingCheck; exit 1; }
 grep "cpmCouplingCheck:" log.cpmCouplingCheck
+echo "check-full-openfoam-mode.sh: CMake build against the full installation: OK"
+
+# ---- the same OpenFOAM side with wmake (cfdem-cpm-models/Allwmake) --------
+cp -r "$headers/wmake" "$foam/wmake"
+export WM_PROJECT=OpenFOAM WM_PROJECT_VERSION=v1912 WM_DIR=$foam/wmake
+export WM_ARCH=linux64 WM_COMPILER=Gcc WM_COMPILER_TYPE=system WM_COMPILER_LIB_ARCH=64
+export WM_PRECISION_OPTION=DP WM_LABEL_SIZE=32 WM_LABEL_OPTION=Int32 WM_COMPILE_OPTION=Opt
+export WM_OPTIONS=linux64GccDPInt32Opt WM_MPLIB=SYSTEMOPENMPI FOAM_MPI=sys-openmpi
+export FOAM_SRC=$foam/src LIB_SRC=$foam/src FOAM_LIBBIN=$lib
+export WM_PROJECT_USER_DIR=$work/user FOAM_USER_LIBBIN=$work/user/lib FOAM_USER_APPBIN=$work/user/bin
+export PATH=$foam/wmake:$PATH
+make -C "$foam/wmake/src" > "$work/wmake-tools.log" 2>&1 || { tail -n 20 "$work/wmake-tools.log"; exit 1; }
+cmake --install "$work/build" --prefix "$work/prefix" > "$work/install.log" 2>&1 || { tail -n 20 "$work/install.log"; exit 1; }
+. "$work/prefix/etc/cfd-cpm.sh"
+cp -r "$root/cfdem-cpm-models" "$work/wmake-src"   # wmake writes lnInclude/ and Make/<options>/ next to the sources
+"$work/wmake-src/Allwmake" > "$work/wmake.log" 2>&1 || { grep -E "error|Error" "$work/wmake.log" | head -n 20; exit 1; }
+for exe in cpmFoam cpmCouplingCheck; do
+  [ -x "$FOAM_USER_APPBIN/$exe" ] || { echo "wmake made no $FOAM_USER_APPBIN/$exe"; exit 1; }
+  ldd "$FOAM_USER_APPBIN/$exe" | grep -F "libcpmCoupling.so => $FOAM_USER_LIBBIN/" >/dev/null \
+    || { echo "$exe does not load the wmake libcpmCoupling:"; ldd "$FOAM_USER_APPBIN/$exe" | grep -E "cpmCoupling|liggghts"; exit 1; }
+done
+echo "wmake: $FOAM_USER_LIBBIN/libcpmCoupling.so, $FOAM_USER_APPBIN/cpmFoam and cpmCouplingCheck"
+rm -rf "$work/case-wmake"; cp -r "$root/cases/smoke" "$work/case-wmake"
+cd "$work/case-wmake/CFD"
+CFDCPM_MPIRUN_ARGS=--oversubscribe bash "$root/cases/common/run-app.sh" 2 "$FOAM_USER_APPBIN/cpmCouplingCheck" \
+  || { tail -n 30 log.cpmCouplingCheck; exit 1; }
+grep "cpmCouplingCheck:" log.cpmCouplingCheck
+bash "$root/tests/integration/run-coupled-case.sh" "$FOAM_USER_APPBIN" "$root/cases/tests/settling" "$work/settling-wmake" 1 endTime=0.01 \
+  || exit 1
 echo "check-full-openfoam-mode.sh: OK"

@@ -32,11 +32,11 @@ env -i HOME="$HOME" PATH=/usr/bin:/bin TMPDIR="${TMPDIR:-/tmp}" \
   . "$prefix/etc/cfd-cpm.sh"
   for exe in liggghts cpmFoam cpmCouplingCheck; do
     [ "$(command -v $exe)" = "$prefix/bin/$exe" ] || { echo "install-prefix: FAIL: $exe is $(command -v $exe)"; exit 1; }
-    if ldd "$prefix/bin/$exe" | grep -E "libliggghts|libcpmCoupling" | grep -v "$prefix/lib/" | grep -q .; then
+    if ldd "$prefix/bin/$exe" | grep -E "libliggghts|libcpmCoupling" | grep -v -F "=> $prefix/" | grep -q .; then
       echo "install-prefix: FAIL: $exe links outside the prefix:"; ldd "$prefix/bin/$exe" | grep -E "liggghts|cpmCoupling"; exit 1
     fi
     if ldd "$prefix/bin/$exe" | grep -F "$build/lib/" | grep -q .; then echo "install-prefix: FAIL: $exe uses the build tree"; exit 1; fi
-    # without LD_LIBRARY_PATH too: the RUNPATH finds them
+    # without LD_LIBRARY_PATH (the script sets none): the RUNPATH finds them
     if env -u LD_LIBRARY_PATH ldd "$prefix/bin/$exe" | grep -q "not found"; then
       echo "install-prefix: FAIL: $exe without LD_LIBRARY_PATH:"; env -u LD_LIBRARY_PATH ldd "$prefix/bin/$exe" | grep "not found"; exit 1
     fi

@@ -12,7 +12,8 @@
         dataExchangeModel twoWayMPI;
         twoWayMPIProps { liggghtsPath "../DEM/in.run"; }  ->  liggghtsInProcessProps { liggghtsScript ...; }
         dividedProps { alphaMin 0.3; }                    ->  minVoidfraction 0.3;
-        locateModel engine;                               ->  (the uniform grid's cell; see below)
+        locateModel engine;                               ->  (the cell that holds the centre: the
+                                                              uniform grid's, the one a search finds)
 
     read() returns a dictionary with cpmFoam's keywords only, which is what
     the particle cloud and its model families read. It stops with a message

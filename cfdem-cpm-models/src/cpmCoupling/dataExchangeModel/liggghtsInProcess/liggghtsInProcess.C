@@ -128,8 +128,8 @@ class liggghtsInProcess : public dataExchangeModel
         {
             FatalErrorInFunction
                 << "the LIGGGHTS script defines no per-atom " << kind << " '" << name
-                << "': CPM scripts need 'fix ... property/atom " << name << " ...',"
-                << " DEM scripts 'fix ... couple/cfd/force/implicit'" << exit(FatalError);
+                << "': in a CPM script 'fix ... cpm ... gas coupled' creates it, in a DEM script"
+                << " 'fix ... couple/cfd/force/implicit' does" << exit(FatalError);
         }
         return f;
     }
