@@ -73,7 +73,10 @@ endif()
 # templates, the scripts the cases call, the docs, and P/etc/cfd-cpm.sh
 # (plus a module file) that puts it all on the paths.
 install(DIRECTORY cases/ DESTINATION share/cfd-cpm/cases USE_SOURCE_PERMISSIONS
-        PATTERN "tests" EXCLUDE)
+        PATTERN "tests" EXCLUDE
+        # output of a run made in the clone
+        PATTERN "processor*" EXCLUDE PATTERN "postProcessing" EXCLUDE PATTERN "log.*" EXCLUDE
+        PATTERN "post" EXCLUDE PATTERN "restart" EXCLUDE PATTERN "*.png" EXCLUDE)
 install(PROGRAMS scripts/plot-pressure-drop.py DESTINATION share/cfd-cpm/scripts)
 install(FILES scripts/cpmFoam.sbatch DESTINATION share/cfd-cpm/scripts)
 install(DIRECTORY docs/ DESTINATION share/doc/cfd-cpm)

@@ -21,21 +21,26 @@ CACHE_DIR=$1
 log() { echo "[vtk-prepare] $*" >&2; }
 die() { echo "[vtk-prepare] ERROR: $*" >&2; exit 1; }
 
-version=$(dpkg-query -W -f='${Version}' libvtk9.1 2>/dev/null) \
+arch=$(dpkg --print-architecture)
+status=$(dpkg-query -W -f='${db:Status-Status}' "libvtk9.1:$arch" 2>/dev/null || true)
+[ "$status" = installed ] \
   || die "libvtk9.1 (VTK's runtime libraries) is not installed: scripts/setup-deps.sh installs it"
+version=$(dpkg-query -W -f='${Version}' "libvtk9.1:$arch")
 mkdir -p "$CACHE_DIR/downloads"
 exec 9>"$CACHE_DIR/.vtk-prepare.lock"
 flock 9
 
-dest="$CACHE_DIR/vtk-headers-$(echo "$version" | tr -c 'A-Za-z0-9.+\n' '_')"
+safe=$(echo "$version" | tr -c 'A-Za-z0-9.+\n' '_')
+dest="$CACHE_DIR/vtk-headers-$safe"
 if [ -f "$dest/.prepared" ]; then echo "$dest"; exit 0; fi
 
-deb=$(ls "$CACHE_DIR"/downloads/libvtk9-dev_*.deb 2>/dev/null | grep -F "_$(echo "$version" | sed 's/^[0-9]*://')_" | head -n 1 || true)
-if [ -z "$deb" ]; then
+deb="$CACHE_DIR/downloads/libvtk9-dev_${safe}_$arch.deb"
+if [ ! -f "$deb" ]; then
   log "fetching libvtk9-dev=$version with apt-get download (not installed)"
-  ( cd "$CACHE_DIR/downloads" && apt-get download "libvtk9-dev=$version" >&2 ) \
-    || die "apt-get download libvtk9-dev=$version failed (is the package list current? apt-get update)"
-  deb=$(ls "$CACHE_DIR"/downloads/libvtk9-dev_*.deb | grep -F "_$(echo "$version" | sed 's/^[0-9]*://')_" | head -n 1)
+  dl=$(mktemp -d "$CACHE_DIR/downloads/.vtk-dl.XXXXXX")
+  ( cd "$dl" && apt-get download "libvtk9-dev:$arch=$version" >&2 ) \
+    || { rm -rf "$dl"; die "apt-get download libvtk9-dev=$version failed: run apt-get update; if the mirror has a newer point release, apt-get install --only-upgrade libvtk9.1 first (headers and libraries must be of one version)"; }
+  mv "$dl"/*.deb "$deb"; rm -rf "$dl"
 fi
 
 log "extracting the headers of $(basename "$deb") into $dest"

@@ -186,7 +186,7 @@ cpm_error_test(non_finite_force "fix cpm: non-finite cell statistics in 16 cell(
 # of libvtk9-dev (docs/build.md, "ParaView")
 add_test(NAME setup_coexists_with_paraview
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/coexists-with-paraview.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(setup_coexists_with_paraview PROPERTIES LABELS "integration;setup" TIMEOUT 120)
+set_tests_properties(setup_coexists_with_paraview PROPERTIES LABELS "integration;setup" TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # ---- OpenFOAM application with LIGGGHTS in-process ------------------------
 if(TARGET cpmCouplingCheck)
@@ -219,6 +219,13 @@ if(TARGET cpmCouplingCheck)
               --expect "Gauss linear off by up to 3.5," --expect "End"
               -- $<TARGET_FILE:cpmCouplingCheck> -checkGradient inlet ${_par})
     set_tests_properties(openfoam_inlet_gradient_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
+    # (issue 13) CFDEM's viscForce: div tau of a quadratic U is exact (sign and size)
+    add_test(NAME openfoam_visc_force_check_np${np}
+      COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/openfoam_visc_force_check_np${np}
+              --copy ${SMOKE_CASE}/CFD --cwd CFD --pre "cp ${PROJECT_SOURCE_DIR}/cases/common/fvSchemes system/" ${_pre}
+              --expect "off by up to" --expect "End"
+              -- $<TARGET_FILE:cpmCouplingCheck> -checkViscousForce ${_par})
+    set_tests_properties(openfoam_visc_force_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
   endforeach()
 endif()
 
@@ -296,9 +303,12 @@ if(TARGET cpmFoam)
   # docs/cfdem-keywords.md) run unedited in DEM mode, on a uniform box mesh:
   # the bed's pressure drop is Koch-Hill's, the file's drag (Gidaspow's
   # default would be 17% lower), and the log says how the keywords were read
+  # and gradPForce's sum over the bed is V_s dp/L (4000 beads of 1 mm)
   coupled_test(cfdem_ergun_case 1 cfdemErgun ""
     "${CHECK_COUPLED} koch-hill postProcessing/pressureDrop.dat --U 0.01 --d 1e-3 --eps-s 0.5235988 --L 0.04 --rtol 0.05 \
+     && ${CHECK_COUPLED} pressure-force postProcessing/pressureDrop.dat log.liggghts --volume 2.0943951e-6 --L 0.04 --rtol 0.05 \
      && grep -q 'locateModel engine: the cell of a particle' log.cpmFoam \
+     && grep -q 'dividedProps alphaMin 0.35: minVoidfraction' log.cpmFoam \
      && grep -q '100 particle step(s) of 1e-05 s per fluid step' log.cpmFoam")
   # (issue 13) cmake --install into a temporary prefix; the smoke case runs
   # from there with only P/etc/cfd-cpm.sh on the paths

@@ -36,4 +36,12 @@ expect floor_twice "minVoidfraction 0.300000 and dividedProps' alphaMin 0.250000
   "edit=$props:s/^voidFractionModel .*/voidFractionModel divided; dividedProps { alphaMin 0.25; } minVoidfraction 0.3;/"
 expect average_dilute "averagingModel dilute is not available in cpmFoam: valid dense" -- \
   "edit=$props:\$a averagingModel dilute;"
+expect model_b_grad_p "modelType B with gradPForce: these are Model A's forces" -- modelType=B \
+  "edit=$props:s/^dragModel .*/forceModels (GidaspowDrag gradPForce);/"
+expect model_b_archimedes "forceModels: Archimedes: cpmFoam's Model B has no buoyancy force" -- modelType=B \
+  "edit=$props:s/^dragModel .*/forceModels (GidaspowDrag Archimedes);/"
+expect drag_treat_explicit "GidaspowDragProps: treatForceExplicit true: cpmFoam couples the drag implicitly" -- \
+  "edit=$props:\$a GidaspowDragProps { treatForceExplicit true; }"
+expect props_unknown_key "gradPForceProps: unknown keyword fluidDensity" -- \
+  "edit=$props:s/^dragModel .*/forceModels (GidaspowDrag gradPForce); gradPForceProps { treatForceExplicit true; fluidDensity 1.2; }/"
 exit $failed

@@ -89,6 +89,18 @@ def koch_hill(args):
                    abs(got - expected) / expected, args.rtol)
 
 
+def pressure_force(args):
+    """gradPForce on a fixed bed filling the column: the particles' explicit
+    forces add up to -V_s grad p = V_s dp / L (V_s their volume), the pressure
+    drop from postProcessing/pressureDrop.dat, the sum from a thermo column
+    (compute reduce sum of f_dragforce[3])."""
+    dp = read_dp(args.dp)[-1][1]
+    expected = args.volume * dp / args.L
+    got = thermo_column(args.log, args.column)[-1]
+    check_relative(f"sum of the explicit forces {got:.5g} N vs V_s dp/L {expected:.5g} N",
+                   abs(got - expected) / expected, args.rtol)
+
+
 def block_error(path, t0, block):
     """Standard error of the time average (t >= t0) from the scatter of its
     means over blocks of `block` seconds (a bubbling bed's pressure drop is
@@ -199,6 +211,13 @@ def main():
     for k in ("--U", "--d", "--eps-s", "--L"):
         kh.add_argument(k, type=float, required=True)
     kh.add_argument("--rtol", type=float, default=0.05)
+    pf = sub.add_parser("pressure-force")
+    pf.add_argument("dp")
+    pf.add_argument("log")
+    pf.add_argument("--column", default="fdrag")   # LIGGGHTS heads c_fdrag as fdrag
+    pf.add_argument("--volume", type=float, required=True)
+    pf.add_argument("--L", type=float, required=True)
+    pf.add_argument("--rtol", type=float, default=0.05)
     w = sub.add_parser("weight")
     w.add_argument("dp")
     w.add_argument("--mass", type=float, required=True)
@@ -230,7 +249,7 @@ def main():
     s.add_argument("--last", type=int, required=True)
     s.add_argument("--first", type=int, default=1)
     args = p.parse_args()
-    {"ergun": ergun, "koch-hill": koch_hill, "weight": weight, "compare": compare, "count": count, "terminal": terminal,
+    {"ergun": ergun, "koch-hill": koch_hill, "pressure-force": pressure_force, "weight": weight, "compare": compare, "count": count, "terminal": terminal,
      "continuity": continuity, "thermo-steps": thermo_steps}[args.mode](args)
 
 

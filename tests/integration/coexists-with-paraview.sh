@@ -16,8 +16,10 @@ theirs="paraview python3-paraview liggghts"
 fail() { echo "coexists-with-paraview: FAIL: $*"; exit 1; }
 
 for p in $theirs; do
-  apt-cache policy "$p" | grep 'Candidate: [^(]' >/dev/null \
-    || fail "apt knows no candidate for $p: the package lists are missing (apt-get update)"
+  if ! apt-cache policy "$p" | grep 'Candidate: [^(]' >/dev/null; then
+    echo "coexists-with-paraview: SKIP: apt knows no candidate for $p (no package lists: apt-get update)"
+    exit 77   # ctest's SKIP_RETURN_CODE
+  fi
 done
 simulate() {   # prints apt's plan; fails if apt finds none
   apt-get -s -o Debug::NoLocking=1 install --no-install-recommends "$@" 2>&1
@@ -41,9 +43,15 @@ gone=$(removed_of "$plan" "$ours")
 [ -z "$gone" ] || fail "installing $theirs after the set-up removes the set-up's: $gone"
 echo "2. installing $theirs now removes none of the set-up's packages"
 
-if grep -rqs -e '/usr/include/vtk-9.1' -e 'cmake/vtk-9.1' "$build/build.ninja" "$build"/CMakeFiles/rules.ninja; then
-  fail "the build uses libvtk9-dev's files (/usr/include/vtk-9.1 or VTK's CMake package): it must use cmake/CfdCpmVTK.cmake"
-fi
+# this build and the cached LIGGGHTS core it links (most of LIGGGHTS' VTK use)
+[ -f "$build/build.ninja" ] || fail "$build/build.ninja not found (the project builds with Ninja: scripts/build.sh)"
+core=$(grep -oE -m 1 -- "-I[^ ]*/liggghts-(local|[0-9])[^ /]*/src" "$build/build.ninja" | awk 'NR == 1' | sed 's/^-I//; s|/src$|/build|')
+[ -f "$core/build.ninja" ] || fail "the LIGGGHTS core build ($core) not found from $build/build.ninja"
+for f in "$build/build.ninja" "$core/build.ninja" "$core/CMakeCache.txt"; do
+  if grep -q -e '/usr/include/vtk-9.1' -e 'cmake/vtk-9.1' "$f"; then
+    fail "$f uses libvtk9-dev's files (/usr/include/vtk-9.1 or VTK's CMake package): it must use cmake/CfdCpmVTK.cmake"
+  fi
+done
 grep -q '^CFDCPM_VTK_INCLUDE_DIR:INTERNAL=' "$build/CMakeCache.txt" || fail "the build has no CFDCPM_VTK_INCLUDE_DIR"
 echo "3. the build uses VTK's runtime libraries and cached headers ($(sed -n 's/^CFDCPM_VTK_INCLUDE_DIR:INTERNAL=//p' "$build/CMakeCache.txt"))"
 echo "coexists-with-paraview: OK"

@@ -34,9 +34,10 @@ def thermo_column(path, name, first_step=float("-inf")):
     rows = [r for r in thermo_rows(path) if r["Step"] >= first_step]
     if not rows:
         sys.exit(f"no thermo rows with step >= {first_step} in {path}")
-    if name not in rows[0]:
-        sys.exit(f"no thermo column '{name}' in {path} (have: {' '.join(rows[0])})")
-    return [r[name] for r in rows]
+    with_name = [r for r in rows if name in r]   # a script may change thermo_style between runs
+    if not with_name:
+        sys.exit(f"no thermo column '{name}' in {path} (have: {' '.join(rows[-1])})")
+    return [r[name] for r in with_name]
 
 
 def _is_number(word):

@@ -9,8 +9,9 @@
 # 3. the smoke case, copied out of the prefix, runs cpmCouplingCheck on 1
 #    and 2 ranks; the installed liggghts lists fix cpm.
 set -euo pipefail
-build=$(cd "$1" && pwd); work=$2
-rm -rf "$work"; mkdir -p "$work"
+build=$(cd "$1" && pwd -P)
+rm -rf "$2"; mkdir -p "$2"
+work=$(cd "$2" && pwd -P)   # ldd resolves $ORIGIN through symlinks
 prefix=$work/prefix
 fail() { echo "install-prefix: FAIL: $*"; exit 1; }
 cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || { tail -n 20 "$work/install.log"; fail "cmake --install"; }

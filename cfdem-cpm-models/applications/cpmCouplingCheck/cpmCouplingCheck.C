@@ -15,6 +15,7 @@
 
 #include "cpmMeshGrid.H"
 #include "cpmMpiSession.H"
+#include "cpmParticleCloud.H"
 #include "dataExchangeModel.H"
 #include "../solvers/cpmFoam/patchPressure.H"
 
@@ -81,6 +82,12 @@ int main(int argc, char *argv[])
         "Gauss grad p of a linear p with a zero-gradient patch, plain and with"
         " cpmFoam's extrapolatedPressurePatches correction on that patch, then stop"
     );
+    argList::addBoolOption
+    (
+        "checkViscousForce",
+        "CFDEM's viscForce (div tau) of U = (0 0 z^2) against 8/3 nu (0 0 1) in the"
+        " cells two or more away from the z ends (needs cases/common/fvSchemes), then stop"
+    );
     argList::addOption
     (
         "liggghts",
@@ -94,6 +101,48 @@ int main(int argc, char *argv[])
 
     #include "createTime.H"
     #include "createMesh.H"
+
+    if (args.found("checkViscousForce"))
+    {
+        // U = (0, 0, z^2): laplacian nu (0 0 2), div(nu dev2(T(grad U))) =
+        // nu d/dz (2z - 2/3 2z) = nu (0 0 2/3): div tau = 8/3 nu (0 0 1),
+        // exact for Gauss linear on a uniform grid away from the ends
+        const scalar nu = 1.5e-5;
+        volVectorField U
+        (
+            IOobject("UCheck", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+            mesh, dimensionedVector(dimVelocity, Zero)
+        );
+        forAll(U, celli) U[celli] = vector(0, 0, sqr(mesh.C()[celli].z()));
+        forAll(U.boundaryField(), patchi)
+        {
+            fvPatchVectorField& pf = U.boundaryFieldRef()[patchi];
+            forAll(pf, facei) pf[facei] = vector(0, 0, sqr(mesh.C().boundaryField()[patchi][facei].z()));
+        }
+        const volVectorField divTau(cpmParticleCloud::viscousStressDivergence(U, nu));
+        const cpmMeshGrid grid(mesh);
+        const cpm::Grid& g = grid.grid();
+        const vector exact(0, 0, 8.0/3.0*nu);
+        scalar worst = 0;
+        label checked = 0;
+        forAll(divTau, celli)
+        {
+            const label k = label(std::floor((mesh.C()[celli].z() - g.lo(2))/g.spacing(2)));
+            if (k < 2 || k > g.cells(2) - 3) continue;
+            worst = max(worst, mag(divTau[celli] - exact));
+            ++checked;
+        }
+        reduce(worst, maxOp<scalar>());
+        reduce(checked, sumOp<label>());
+        Info<< "cpmCouplingCheck: viscForce div tau of U = (0 0 z^2), nu " << nu << ": exact " << exact
+            << ", off by up to " << worst << " in " << checked << " cells" << endl;
+        if (checked == 0 || worst > 1e-6*mag(exact))
+        {
+            FatalErrorInFunction << "div tau is not 8/3 nu (0 0 1)" << exit(FatalError);
+        }
+        Info<< "End" << endl;
+        return 0;
+    }
 
     if (args.found("checkGradient"))
     {

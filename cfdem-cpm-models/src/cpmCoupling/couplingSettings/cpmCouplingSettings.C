@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 #include "cpmCouplingSettings.H"
 #include "dragModel.H"
+#include "voidFractionModel.H"
 
 #include <sstream>
 #include <string>
@@ -117,6 +118,33 @@ void checkProps(const dictionary& props, const word& model, const wordList& own)
     }
 }
 
+// gradPForceProps, viscForceProps: CFDEM's switches of the explicit forces
+// that say what cpmFoam does; the rest as any selected model's Props
+void checkExplicitForceProps(const dictionary& props, const word& force)
+{
+    const word model(force + "Props");
+    if (props.found("treatForceDEM") && !props.get<bool>("treatForceDEM"))
+        stop(props, model + ": treatForceDEM false: the explicit forces act on the particles only (the gas has"
+             " its own -eps_f grad p and div(eps_f tau)); remove the entry");
+    if (props.found("useAddedMass") && props.get<scalar>("useAddedMass") != 0)
+        stop(props, model + ": useAddedMass: cpmFoam has no added-mass force (remove the entry)");
+    if (props.found("useU") && props.get<bool>("useU"))
+        stop(props, model + ": useU true: gradPForce is -V grad p of the solver's p (remove the entry)");
+    // treatForceExplicit: the explicit forces are explicit anyway; divTauFieldName names CFDEM's own field
+    checkProps(props, force, wordList{"treatForceExplicit", "treatForceDEM", "useAddedMass", "useU", "divTauFieldName"});
+}
+
+// gradPForce and viscForce are Model A's: Model B has the pressure gradient in
+// the drag (K_i / eps_f), as CFDEM, which refuses them in B too
+void checkExplicitForcesOfModel(const dictionary& in, const wordList& forces, const word& modelType)
+{
+    if (modelType == "B" && !forces.empty())
+    {
+        stop(in, "modelType B with " + joined(forces) + ": these are Model A's forces (Model B has the pressure"
+             " gradient in the drag, K_i / eps_f); remove them, or use modelType A");
+    }
+}
+
 // forceModels: one drag law, and the explicit forces gradPForce and viscForce
 void translateForceModels(const dictionary& in, dictionary& out, const word& modelType)
 {
@@ -142,10 +170,16 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
         {
             explicitForces.append(name);
         }
-        else if (name == "Archimedes" || name == "ArchimedesIB")
+        else if ((name == "Archimedes" || name == "ArchimedesIB") && modelType == "A")
         {
             stop(in, "forceModels: " + name + ": buoyancy is part of gradPForce here (the gas pressure"
                  " gradient at the particle); remove " + name);
+        }
+        else if (name == "Archimedes" || name == "ArchimedesIB")
+        {
+            stop(in, "forceModels: " + name + ": cpmFoam's Model B has no buoyancy force on the particles (in a"
+                 " gas-solid bed it is rho_f/rho_p of their weight); remove " + name + ", or use modelType A"
+                 " with gradPForce");
         }
         else if (name == "noDrag")
         {
@@ -165,8 +199,11 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
     if (in.found("explicitForces")) stop(in, "explicitForces and forceModels: keep one");
     out.remove("forceModels");
     out.set("dragModel", drag);
+    checkExplicitForcesOfModel(in, explicitForces, modelType);
     out.set("explicitForces", explicitForces);
-    for (const word& f : explicitForces) checkProps(in.subOrEmptyDict(f + "Props"), f, wordList());
+    for (const word& f : explicitForces) checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
+    Info<< "cpmCouplingSettings: forceModels: dragModel " << drag << ", explicit forces "
+        << (explicitForces.empty() ? std::string("none") : joined(explicitForces)).c_str() << endl;
 }
 
 void translateMomentumCoupling(const dictionary& in, dictionary& out)
@@ -182,6 +219,8 @@ void translateMomentumCoupling(const dictionary& in, dictionary& out)
     }
     checkProps(in.subOrEmptyDict("implicitCoupleProps"), "implicitCouple", wordList());
     out.remove("momCoupleModels");
+    Info<< "cpmCouplingSettings: momCoupleModels (implicitCouple): the drag is implicit in the gas"
+        << " (-fvm::Sp(Ksl, U)) and in the particle step" << endl;
 }
 
 // dataExchangeModel twoWayMPI { liggghtsPath } is cpmFoam's liggghtsInProcess { liggghtsScript }
@@ -205,12 +244,16 @@ void translateDataExchange(const dictionary& in, dictionary& out)
     out.set("dataExchangeModel", word("liggghtsInProcess"));
     out.set("liggghtsInProcessProps", own);
     out.remove("twoWayMPIProps");
+    Info<< "cpmCouplingSettings: dataExchangeModel twoWayMPI: LIGGGHTS in-process (liggghtsInProcess), script "
+        << props.get<fileName>("liggghtsPath") << endl;
 }
 
 // the voidfraction model's Props: CFDEM's alphaMin is cpmFoam's minVoidfraction
 void translateVoidFraction(const dictionary& in, dictionary& out)
 {
     const word model(in.lookupOrDefault<word>("voidFractionModel", "trilinear"));
+    // a model cpmFoam lacks: its selector lists the valid ones
+    if (!voidFractionModel::dictionaryConstructorTablePtr_->found(model)) return;
     const dictionary props(in.subOrEmptyDict(model + "Props"));
     for (const char* unity : {"scaleUpVol", "weight", "porosity"})
     {
@@ -229,6 +272,8 @@ void translateVoidFraction(const dictionary& in, dictionary& out)
              + "Props' alphaMin " + std::to_string(alphaMin) + " are the same floor: keep one");
     }
     out.set("minVoidfraction", alphaMin);
+    Info<< "cpmCouplingSettings: " << model << "Props alphaMin " << alphaMin << ": minVoidfraction (the floor of"
+        << " the mapped voidfraction and the drag laws' clamp)" << endl;
 }
 
 // CFDEM selections that are what cpmFoam does anyway; any other value is
@@ -307,11 +352,13 @@ Foam::dictionary Foam::cpmCouplingSettings::read(const dictionary& couplingPrope
     translateSameAsCfdem(in, out);
     const word drag(out.lookupOrDefault<word>("dragModel", "GidaspowDrag"));
     checkProps(in.subOrEmptyDict(drag + "Props"), drag, wordList{"gidaspowSwitch", "wenYuReSwitch"});
-    for (const word& f : out.get<wordList>("explicitForces"))
+    const wordList forces(out.get<wordList>("explicitForces"));
+    for (const word& f : forces)
     {
         if (f != "gradPForce" && f != "viscForce")
             stop(in, "explicitForces: " + f + " is not valid: gradPForce, viscForce");
     }
+    checkExplicitForcesOfModel(in, forces, modelType);
     return out;
 }
 

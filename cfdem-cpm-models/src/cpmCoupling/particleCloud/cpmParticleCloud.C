@@ -15,7 +15,9 @@
 
 namespace
 {
-constexpr int kGas = 8;       // u_f (3), grad p (3), eps_f, 0 (padding: 4 SSE2 pairs per cell)
+// u_f (3), minus the explicit force per volume (3: grad p - div tau, without
+// grad p in face mode), eps_f, p in face mode or 0 (padding: 4 SSE2 pairs per cell)
+constexpr int kGas = 8;
 constexpr int kMapped = 8;    // V, K, K u (3), V u (3)
 }
 
@@ -68,10 +70,6 @@ Foam::cpmParticleCloud::cpmParticleCloud
         else if (where != "cell")
             FatalIOErrorInFunction(couplingDict)
                 << "pressureGradientAtParticles " << where << " is not valid: use cell or face"
-                << exit(FatalIOError);
-        if (facePressureGradient_ && viscousForce_)
-            FatalIOErrorInFunction(couplingDict)
-                << "viscForce needs pressureGradientAtParticles cell (the face gradient is of p alone)"
                 << exit(FatalIOError);
     }
     const word type(settings_.get<word>("modelType"));
@@ -250,15 +248,11 @@ void Foam::cpmParticleCloud::pushToParticles
     // grad p is kinematic (p/rho_f), as in OpenFOAM's incompressible solvers
     const scalar rho = fluid_.density;
     // slots 3-5: minus the explicit force per particle volume [Pa/m]
-    // (gradPForce: grad p; viscForce: - div tau, tau of the interstitial u_f
-    // as in the gas's momentum equation, the same as CFDEM's viscForce)
+    // (gradPForce: grad p, from the cells or, in face mode, added at the
+    // particle below; viscForce: - div tau)
+    const bool cellPressureForce = pressureForce_ && !facePressureGradient_;
     tmp<volVectorField> divTau;
-    if (viscousForce_)
-    {
-        const dimensionedScalar nu("nu", dimViscosity, fluid_.viscosity/rho);
-        // discretised as the gas's own stress term (its fvSchemes entries)
-        divTau = fvc::laplacian(nu, U) + fvc::div(nu*dev2(T(fvc::grad(U))), "div(((pressureWeight*nu)*dev2(T(grad(U)))))");
-    }
+    if (viscousForce_) divTau = viscousStressDivergence(U, fluid_.viscosity/rho);
     gasLocal_.resize(kGas*mesh_.nCells());
     forAll(U, celli)
     {
@@ -266,7 +260,7 @@ void Foam::cpmParticleCloud::pushToParticles
         for (direction d = 0; d < 3; ++d)
         {
             v[d] = U[celli][d];
-            v[3 + d] = pressureForce_ ? rho*gradp[celli][d] : 0.0;
+            v[3 + d] = cellPressureForce ? rho*gradp[celli][d] : 0.0;
             if (viscousForce_) v[3 + d] -= rho*divTau()[celli][d];
         }
         v[6] = voidfraction[celli];
@@ -284,7 +278,7 @@ void Foam::cpmParticleCloud::pushToParticles
 
     const cpm::Grid& g = halo_.windowGrid();
     const double* faceGradient[3] = {nullptr, nullptr, nullptr};
-    if (facePressureGradient_)
+    if (facePressureGradient_ && pressureForce_)
     {
         facePressureGradient(g);
         pressureFaceGradient_.pointers(faceGradient);
@@ -298,7 +292,7 @@ void Foam::cpmParticleCloud::pushToParticles
         if (facePressureGradient_ && pressureForce_)
         {
             const cpm::Vec3 gradP = cpm::interpolateFaceVector(g, s, faceGradient);
-            for (direction d = 0; d < 3; ++d) gas[3 + d] = gradP[d];
+            for (direction d = 0; d < 3; ++d) gas[3 + d] += gradP[d];
         }
         const double* v = atoms.velocity.at(i);
         const double slip = std::sqrt
@@ -322,6 +316,21 @@ void Foam::cpmParticleCloud::pushToParticles
         if (modelType_ == ModelType::B) K /= std::max(gas[6], minVoidfraction_);
         atoms.dragCoefficient[i] = K;
     }
+}
+
+
+// CFDEM's viscForce per particle volume is div tau (times rho_f): tau of the
+// interstitial u_f, discretised as the gas's own stress term (the same
+// fvSchemes entries), without eps_f (docs/cfdem-keywords.md)
+Foam::tmp<Foam::volVectorField> Foam::cpmParticleCloud::viscousStressDivergence
+(
+    const volVectorField& U,
+    scalar nu
+)
+{
+    const dimensionedScalar viscosity("nu", dimViscosity, nu);
+    return fvc::laplacian(viscosity, U, "laplacian((pressureWeight*nu),U)")
+         + fvc::div(viscosity*dev2(T(fvc::grad(U))), "div(((pressureWeight*nu)*dev2(T(grad(U)))))");
 }
 
 

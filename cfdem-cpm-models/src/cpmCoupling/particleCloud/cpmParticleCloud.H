@@ -15,9 +15,9 @@
          window's sums added up by the cells' owners.
 
     Model A: K_i = V_i beta/eps_s, explicit force -V_i grad p (docs/model.md section 2);
-    Model B: K_i / eps_f, no explicit pressure force (as CFDEM's modelType B).
-    The explicit forces are CFDEM's gradPForce (-V_i grad p) and viscForce
-    (V_i div tau), Model A's default being gradPForce alone.
+    Model B: K_i / eps_f, no explicit force (as CFDEM's modelType B).
+    The explicit forces (Model A only) are CFDEM's gradPForce (-V_i grad p,
+    the default) and viscForce (V_i div tau).
 \*---------------------------------------------------------------------------*/
 #ifndef cpmParticleCloud_H
 #define cpmParticleCloud_H
@@ -104,6 +104,10 @@ public:
 
     //- A run resumed from a restart pair (docs/cpmFoam.md, "Restart")
     bool resuming() const { return restart_.resuming(); }
+
+    //- div tau / rho_f of the gas velocity U [m/s^2] (kinematic viscosity
+    //  nu): the viscForce per particle volume, over rho_f
+    static tmp<volVectorField> viscousStressDivergence(const volVectorField& U, scalar nu);
 
     //- Maps the particles as they are (before the first step)
     void initialise(volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs);
