@@ -302,7 +302,7 @@ if(TARGET cpmFoam)
   # shape of CFDEM's ErgunTestMPI, written from CFDEM's documented syntax;
   # docs/cfdem-keywords.md) run unedited in DEM mode, on a uniform box mesh:
   # the bed's pressure drop is Koch-Hill's, the file's drag (Gidaspow's
-  # default would be 17% lower), and the log says how the keywords were read
+  # default reads 16% lower), and the log says how the keywords were read
   # and gradPForce's sum over the bed is V_s dp/L (4000 beads of 1 mm)
   coupled_test(cfdem_ergun_case 1 cfdemErgun ""
     "${CHECK_COUPLED} koch-hill postProcessing/pressureDrop.dat --U 0.01 --d 1e-3 --eps-s 0.5235988 --L 0.04 --rtol 0.05 \
