@@ -10,6 +10,10 @@
 # targets the build links.
 #
 #   cfdcpm_vtk_targets(Component...)   -> VTK::Component, CFDCPM_VTK_INCLUDE_DIR
+#
+# The targets carry no dependencies on each other (VTK's package would):
+# link every component whose symbols the code calls (vtkWriter is IOCore's,
+# for example); the linker's "undefined reference" names the missing one.
 
 function(cfdcpm_vtk_targets)
   get_property(_prepared GLOBAL PROPERTY CFDCPM_VTK_PREPARED)
