@@ -6,7 +6,6 @@
 #include "dragModel.H"
 #include "voidFractionModel.H"
 
-#include <sstream>
 #include <string>
 
 namespace
@@ -340,7 +339,7 @@ Foam::dictionary Foam::cpmCouplingSettings::read(const dictionary& couplingPrope
     const dictionary& in = couplingProperties;
     checkNothingUnknown(in);
     dictionary out(in);
-    word modelType(in.get<word>("modelType"));
+    const word modelType(in.get<word>("modelType"));
     if (modelType == "Bfull")
     {
         stop(in, "modelType Bfull: cpmFoam has A and B (B puts the whole pressure gradient in the gas equation)");
