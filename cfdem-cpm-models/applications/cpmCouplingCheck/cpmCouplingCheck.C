@@ -127,7 +127,7 @@ int main(int argc, char *argv[])
         label checked = 0;
         forAll(divTau, celli)
         {
-            const label k = label(std::floor((mesh.C()[celli].z() - g.lo(2))/g.spacing(2)));
+            const int k = g.ijk(grid.globalIndex()[celli])[2];
             if (k < 2 || k > g.cells(2) - 3) continue;
             worst = max(worst, mag(divTau[celli] - exact));
             ++checked;

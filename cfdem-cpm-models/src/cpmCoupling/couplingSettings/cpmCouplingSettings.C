@@ -198,8 +198,7 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
     if (in.found("explicitForces")) stop(in, "explicitForces and forceModels: keep one");
     out.remove("forceModels");
     out.set("dragModel", drag);
-    checkExplicitForcesOfModel(in, explicitForces, modelType);
-    out.set("explicitForces", explicitForces);
+    out.set("explicitForces", explicitForces);   // read() checks them against the model
     for (const word& f : explicitForces) checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
     Info<< "cpmCouplingSettings: forceModels: dragModel " << drag << ", explicit forces "
         << (explicitForces.empty() ? std::string("none") : joined(explicitForces)).c_str() << endl;

@@ -253,6 +253,7 @@ void Foam::cpmParticleCloud::pushToParticles
     const bool cellPressureForce = pressureForce_ && !facePressureGradient_;
     tmp<volVectorField> divTau;
     if (viscousForce_) divTau = viscousStressDivergence(U, fluid_.viscosity/rho);
+    const vectorField* viscous = viscousForce_ ? &divTau().primitiveField() : nullptr;
     gasLocal_.resize(kGas*mesh_.nCells());
     forAll(U, celli)
     {
@@ -261,7 +262,7 @@ void Foam::cpmParticleCloud::pushToParticles
         {
             v[d] = U[celli][d];
             v[3 + d] = cellPressureForce ? rho*gradp[celli][d] : 0.0;
-            if (viscousForce_) v[3 + d] -= rho*divTau()[celli][d];
+            if (viscous) v[3 + d] -= rho*(*viscous)[celli][d];
         }
         v[6] = voidfraction[celli];
         v[7] = 0;
