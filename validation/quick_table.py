@@ -7,8 +7,11 @@ tolerances' differences and a few diagnostics, for screening short runs.
 Columns: mean bed height and its std (relative to DEM), eps_s(z) RMS,
 v_z profiles RMS [m/s], mean bubble diameter (relative), max cell eps_s,
 mean pressure drop (relative), written frames with a cell above
-eps_max + 0.01, the momentum balance residual / W, and eps_s of the bottom
-5 mm slab (the distributor). --errors adds a second line per run with the
+eps_max + 0.01, the momentum balance residual / W, eps_s of the bottom
+5 mm slab (the distributor), and issue 22's circulation at 6 and 12 cm
+(centre minus side walls, m/s), wall-zone contrast (eps_s side walls minus
+centre) and the depth density's wall bins over its middle bins (NaN where
+the file has none: metrics version 4 and older). --errors adds a second line per run with the
 error bar of each difference (the combined block error of run and
 reference, as the report's). Needs numpy (Debian's python3-numpy).
 """
@@ -22,6 +25,11 @@ sys.path.insert(0, here)
 from cfdcpm_validation import compare  # noqa: E402
 
 
+def _err(row):
+    """The error bar of a check row's candidate value (NaN without one)."""
+    return row["candidate"]["error"] if row["candidate"] else float("nan")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
@@ -31,7 +39,8 @@ def main():
     args = ap.parse_args()
     ref = json.load(open(args.reference))
     print(f"{'run':34s} {'hbed':>7s} {'hstd':>7s} {'eps_z':>6s} {'v_z':>6s} {'bubble':>7s} {'epsmax':>6s} "
-          f"{'dp':>7s} {'frames':>6s} {'resid':>7s} {'bottom':>6s}")
+          f"{'dp':>7s} {'frames':>6s} {'resid':>7s} {'bottom':>6s} {'circ6':>6s} {'circ12':>6s} {'wallc':>6s} "
+          f"{'dwall':>5s}")
     for path in [args.reference] + args.runs:
         c = json.load(open(path))
         checks = compare.check(c, ref, args.eps_max)
@@ -40,14 +49,25 @@ def main():
         s = c["scalars"]
         res = s.get("momentum_balance_residual", {}).get("value", float("nan"))
         bottom = c["profiles"]["eps_s_z"]["value"][0]
+        by_key = {r["key"]: r for r in checks}
+        circ = [by_key[k]["candidate"]["value"] if by_key[k]["candidate"] else float("nan")
+                for k in ("circulation_low", "circulation_high")]
+        wallc = by_key["wall_zone_contrast"]["candidate"]
+        wallc = wallc["value"] if wallc else float("nan")
+        dwall = s.get("depth_wall_to_middle", {}).get("value", float("nan"))
         print(f"{os.path.basename(path)[:34]:34s} {rows['bed_height_mean']:+7.3f} {rows['bed_height_std']:+7.3f} "
               f"{rows['eps_s_z']:6.3f} {rows['vz_profiles']:6.3f} {rows['bubble_diameter_mean']:+7.3f} "
               f"{s['eps_s_max']['value']:6.3f} {rows['pressure_drop_mean']:+7.3f} "
-              f"{s['frames_above_eps_max_tol']['value']:6.0f} {res:+7.3f} {bottom:6.3f}")
+              f"{s['frames_above_eps_max_tol']['value']:6.0f} {res:+7.3f} {bottom:6.3f} {circ[0]:+6.3f} {circ[1]:+6.3f} "
+              f"{wallc:+6.3f} {dwall:5.2f}")
         if args.errors and path != args.reference:
             e = errors
             print(f"{'  +-':34s} {e['bed_height_mean']:7.3f} {e['bed_height_std']:7.3f} {e['eps_s_z']:6.3f} "
-                  f"{e['vz_profiles']:6.3f} {e['bubble_diameter_mean']:7.3f} {'':6s} {e['pressure_drop_mean']:7.3f}")
+                  f"{e['vz_profiles']:6.3f} {e['bubble_diameter_mean']:7.3f} {'':6s} {e['pressure_drop_mean']:7.3f} "
+                  f"{'':6s} {'':7s} {'':6s} "
+                  f"{_err(by_key['circulation_low']):6.3f} {_err(by_key['circulation_high']):6.3f} "
+                  f"{_err(by_key['wall_zone_contrast']):6.3f} "
+                  f"{s.get('depth_wall_to_middle', {}).get('error', float('nan')):5.2f}")
 
 
 if __name__ == "__main__":

@@ -195,7 +195,12 @@ def cmd_report(args):
                         m = json.load(f)
                 except ValueError as e:
                     raise ValidationInputError(f"{ref}: not valid JSON ({e})")
-                if m.get("version") != metrics.VERSION:
+                added = [metrics.ADDITIONS.get(v) for v in range(int(m.get("version") or 0) + 1, metrics.VERSION + 1)]
+                if m.get("version") != metrics.VERSION and all(added) and added:
+                    notes.append(f"- `{ref}` was reduced by metrics version {m.get('version')}, this is "
+                                 f"{metrics.VERSION}, which only added {'; '.join(added)}: its other metrics "
+                                 f"are those of version {metrics.VERSION}; what it lacks shows as - or n/a.")
+                elif m.get("version") != metrics.VERSION:
                     notes.append(f"- **Warning**: `{ref}` was reduced by metrics version {m.get('version')}, this is "
                                  f"{metrics.VERSION}: remake it (validate.py reference) before trusting the comparison.")
                 columns.append((part, m))
@@ -231,8 +236,10 @@ def cmd_report(args):
     for r in checks:
         state = "n/a" if r["ok"] is None else ("holds" if r["ok"] else "MISSED")
         d = r["difference"]
-        ds = "-" if d is None else (f"{d:+.3f}" if r["kind"] != "rel" else f"{d:+.1%}")
-        print(f"validate.py: {r['what']:<24} {ds:>10}  tolerance {r['tolerance']:g}  {state}")
+        ds = ("-" if d is None else f"{d:+.1%}" if r["kind"] == "rel" else f"{d:.0%}" if r["kind"] == "ratio"
+              else f"{d:+.3f}")
+        print(f"validate.py: {r['what']:<32} {ds:>10}  tolerance {report._tolerance_text(r['kind'], r['tolerance'])}"
+              f"  {state}")
     if not checks:
         print("validate.py: no CPM-SS and DEM columns to compare" +
               ("" if args.allow_no_comparison else " (exit 1; --allow-no-comparison makes it 0)"))

@@ -7,8 +7,15 @@ is beyond the noise. docs/validation.md lists the tolerances and their reasons.
 """
 import numpy as np
 
+from . import flow_pattern
+
 # (key, what, kind, tolerance): rel = |a - b| / |b|; rms = RMS of a profile
-# difference; bound = a <= eps_max + tolerance (the candidate alone).
+# difference; bound = a <= eps_max + tolerance (the candidate alone); ratio =
+# a / b >= tolerance (the candidate has at least that share of the
+# reference's value); sign = centre up and both side walls down (the
+# candidate alone). The circulation rows are at the lower and the upper
+# velocity height of the reference (6 and 12 cm in Table 3's case); "what" is
+# made specific in check().
 TOLERANCES = [
     ("bed_height_mean", "mean bed height", "rel", 0.03),
     ("bed_height_std", "bed-height std", "rel", 0.15),
@@ -17,6 +24,12 @@ TOLERANCES = [
     ("bubble_diameter_mean", "mean bubble diameter", "rel", 0.15),
     ("eps_s_max", "max cell eps_s", "bound", 0.01),
     ("pressure_drop_mean", "mean pressure drop", "rel", 0.02),
+    # issue 22: the bed circulates like DEM (flow_pattern.py has the windows)
+    ("circulation_low", "circulation, lower height", "ratio", 0.70),
+    ("circulation_high", "circulation, upper height", "ratio", 0.70),
+    ("circulation_pattern_low", "centre up, walls down, lower height", "sign", 0.0),
+    ("circulation_pattern_high", "centre up, walls down, upper height", "sign", 0.0),
+    ("wall_zone_contrast", "wall-zone contrast", "ratio", 0.70),
 ]
 
 
@@ -42,6 +55,64 @@ def _profile_rms(a, b, zmax=None):
 SLACK = 1e-12   # a difference exactly at its bound holds, whatever the rounding
 
 
+def _height_label(key):
+    return f"{key[3:-2]} cm" if key.endswith("cm") else key
+
+
+def flow_pattern_value(m, key, heights):
+    """The issue 22 scalar of a metrics dict for a TOLERANCES key, with the
+    velocity profile keys `heights` (lowest first, the reference's): the
+    circulation (flow_pattern.circulation's dict) or the wall-zone contrast;
+    None where the dict lacks it."""
+    if key == "wall_zone_contrast":
+        return flow_pattern.wall_zone_contrast(m)
+    i = 0 if key.endswith("_low") else 1
+    if i >= len(heights) or heights[i] not in m.get("profiles", {}):
+        return None
+    return flow_pattern.circulation(m["profiles"][heights[i]])
+
+
+def _ratio_row(row, a, b, tol):
+    """a / b >= tol, a and b scalars (value, error); b must be positive."""
+    if a is None or b is None:
+        row.update(candidate=a, reference=b, difference=None, error=None, ok=False,
+                   note="missing from " + ("the candidate" if a is None else "the reference"))
+        return row
+    va, vb, ea, eb = a["value"], b["value"], a["error"], b["error"]
+    if not np.isfinite(vb) or vb <= 0:
+        row.update(candidate=a, reference=b, difference=float("nan"), error=float("nan"), ok=None,
+                   note="the reference has none to compare with")
+        return row
+    ratio = va / vb
+    err = float(np.hypot(ea / vb, va * eb / vb ** 2))
+    row.update(candidate=a, reference=b, difference=float(ratio), error=err,
+               ok=bool(np.isfinite(ratio) and ratio >= tol - SLACK), note=f"of the reference, at least {tol:.0%}")
+    return row
+
+
+def _sign_row(row, a, b):
+    """Centre up, both walls down in the candidate: the margin
+    min(centre, -left, -right) > 0, with the error of the part that gives it."""
+    def parts(c):
+        return None if c is None else {k: c[k]["value"] for k in ("centre", "left", "right")}
+    row["parts"] = {"candidate": parts(a), "reference": parts(b)}
+    if a is None:
+        row.update(candidate=None, reference=b and b["centre"], difference=None, error=None, ok=False,
+                   note="missing from the candidate")
+        return row
+    margins = [(a["centre"]["value"], a["centre"]["error"]), (-a["left"]["value"], a["left"]["error"]),
+               (-a["right"]["value"], a["right"]["error"])]
+    if not all(np.isfinite(v) for v, _ in margins):
+        margin, err = float("nan"), float("nan")
+    else:
+        margin, err = min(margins, key=lambda x: x[0])
+    p = row["parts"]["candidate"]
+    row.update(candidate=a["centre"], reference=b and b["centre"], difference=float(margin), error=float(err),
+               ok=bool(np.isfinite(margin) and margin > 0),
+               note=f"centre {p['centre']:+.3f}, walls {p['left']:+.3f} / {p['right']:+.3f} m/s")
+    return row
+
+
 def check(candidate, reference, eps_max):
     """Rows: dict(key, what, candidate, reference, difference, error, tolerance, ok, note)."""
     rows = []
@@ -49,9 +120,23 @@ def check(candidate, reference, eps_max):
     # eps_s(z) is compared over the bed and its splash zone: up to 1.5 x the
     # reference bed height (above it both are ~0 and would dilute the RMS)
     zmax = 1.5 * rs["bed_height_mean"]["value"]
+    heights = flow_pattern.velocity_heights(reference)
     for key, what, kind, tol in TOLERANCES:
         row = {"key": key, "what": what, "kind": kind, "tolerance": tol}
-        if kind == "rel":
+        if key.startswith("circulation"):
+            i = 0 if key.endswith("_low") else 1
+            label = _height_label(heights[i]) if i < len(heights) else ("lower height", "upper height")[i]
+            row["what"] = (f"circulation at {label}" if kind == "ratio" else f"centre up, walls down at {label}")
+            row["profile"] = heights[i] if i < len(heights) else None
+        if kind in ("ratio", "sign"):
+            a, b = flow_pattern_value(candidate, key, heights), flow_pattern_value(reference, key, heights)
+            if kind == "ratio":
+                if key.startswith("circulation"):
+                    a, b = a and a["circulation"], b and b["circulation"]
+                _ratio_row(row, a, b, tol)
+            else:
+                _sign_row(row, a, b)
+        elif kind == "rel":
             a, b = cs.get(key), rs.get(key)
             if a is None or b is None:
                 row.update(candidate=None, reference=None, difference=None, error=None, ok=False,
@@ -110,6 +195,17 @@ def reference_precision(reference):
                     for k, p in reference["profiles"].items() if k.startswith("vz_")]
             rms = max(float(np.sqrt(np.nanmean(e ** 2))) for e in errs) if errs else float("nan")
             out.append((what, rms, tol / 2, bool(np.isfinite(rms) and rms <= tol / 2)))
+        elif kind == "ratio":
+            # the relative error against half the margin 1 - tolerance; left
+            # out where the reference has no error bar (a map of version 4)
+            v = flow_pattern_value(reference, key, flow_pattern.velocity_heights(reference))
+            if v is not None and key.startswith("circulation"):
+                v = v["circulation"]
+                what = "circulation at " + _height_label(flow_pattern.velocity_heights(reference)[key.endswith("_high")])
+            if v is not None and np.isfinite(v["error"]) and v["value"] > 0:
+                rel = v["error"] / v["value"]
+                half = (1 - tol) / 2
+                out.append((what, rel, half, bool(rel <= half)))
     return out
 
 

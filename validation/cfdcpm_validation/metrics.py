@@ -4,12 +4,25 @@ written as JSON (metrics/<part>.json, and validation/reference/ for DEM).
 """
 import numpy as np
 
-from . import bed, bubbles, statistics
+from . import bed, bubbles, flow_pattern, statistics
 from .readers import ValidationInputError
 
 G = 9.81
 # Bumped when a metric changes, so that cached metrics/<part>.json are redone
-VERSION = 4
+VERSION = 5
+# Versions that only added metrics: a file of the version before holds the
+# same values for every metric it has (validate.py report says what it lacks
+# instead of warning that it is stale).
+ADDITIONS = {5: "the depth density (profiles/depth_density, depth_wall_to_middle) and the "
+                "wall-zone contrast's block error (wall_zone_contrast)"}
+
+# The particle-centre density across the depth x (issue 22): centres with
+# DEPTH_Z[0] < z < DEPTH_Z[1], in bins of one particle radius where the
+# radius divides the depth into at least DEPTH_MIN_BINS bins, else
+# DEPTH_BINS bins (Table 3: 12 bins of 1.25 mm over 15 mm).
+DEPTH_Z = (0.02, 0.15)
+DEPTH_BINS = 12
+DEPTH_MIN_BINS = 8
 
 
 def scalar(value, error=float("nan"), unit="", method=""):
@@ -26,6 +39,41 @@ def _momentum_change_rate(frames, rho_p):
         return float(np.sum(bed.particle_volume(f) * rho_p * f.velocity[:, 2]))
     span = frames[-1].time - frames[0].time
     return (pz(frames[-1]) - pz(frames[0])) / span if span > 0 else 0.0
+
+
+def depth_bins(depth, radius):
+    """Number of depth bins: depth / radius when that is a whole number of at
+    least DEPTH_MIN_BINS, else DEPTH_BINS."""
+    k = depth / radius if radius > 0 else 0.0
+    n = int(round(k))
+    return n if n >= DEPTH_MIN_BINS and abs(k - n) <= 1e-6 * k else DEPTH_BINS
+
+
+def depth_counts(frame, depth, nbins, z_range=DEPTH_Z):
+    """Particles (weights) per depth bin of one frame, centres with
+    z_range[0] < z < z_range[1]; centres outside [0, depth] go to the end bins."""
+    z = frame.position[:, 2]
+    sel = (z > z_range[0]) & (z < z_range[1])
+    k = np.clip((frame.position[sel, 0] / depth * nbins).astype(int), 0, nbins - 1)
+    return np.bincount(k, weights=frame.weight[sel], minlength=nbins)
+
+
+def depth_windows(nbins):
+    """(inner, wall, middle) bin indices: inner 2 .. n-3 (the normalisation),
+    wall 1 and n-2 (the first bins that hold centres of wall particles),
+    middle the central 4 (or 5) bins. 12 bins: 2-9, 1 and 10, 4-7."""
+    return (np.arange(2, nbins - 2), np.array([1, nbins - 2]),
+            np.arange(nbins // 2 - 2, (nbins + 1) // 2 + 2))
+
+
+def depth_density(counts):
+    """(density normalised by the mean of the inner bins, wall / middle) of
+    counts summed over frames (the time average)."""
+    counts = np.asarray(counts, float)
+    inner, wall, middle = depth_windows(len(counts))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        norm = counts / counts[inner].mean()
+        return norm, float(norm[wall].mean() / norm[middle].mean())
 
 
 def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label="", snapshots=()):
@@ -102,6 +150,29 @@ def compute(frames, case, window, blocks, pressure=None, wall_per_s=None, label=
         _, err, _ = statistics.block_estimate(ratio, n, blocks)
         out["profiles"][f"vz_{height * 100:g}cm"] = {"y": y_mid, "value": _finite_list(ratio(slice(0, n))),
                                                     "error": _finite_list(err), "height": height}
+
+    # ---- the wall zone and the depth density (issue 22) ---------------------------
+    # The wall-zone contrast's value is that of the map (flow_pattern.py); the
+    # blocks give its error bar.
+    dy_map, dz_map = out["maps"]["cell_size"]
+    contrast = flow_pattern.contrast_of_map(out["maps"]["eps_s_mean"], dy_map, dz_map)[0]
+    _, c_err, _ = statistics.block_estimate(
+        lambda s: flow_pattern.contrast_of_map(depth_avg[s].mean(axis=0), dy_map, dz_map)[0], n, blocks)
+    S["wall_zone_contrast"] = scalar(contrast, c_err, "-", "time-averaged eps_s map: side-wall columns minus "
+                                     "centre columns, 2-15 cm (flow_pattern.py); blocks")
+    depth = case.box[0]
+    nb = depth_bins(depth, float(np.median(first.radius)))
+    counts = np.array([depth_counts(f, depth, nb) for f in frames])   # (n, nb)
+    dens, ratio_wm = depth_density(counts.sum(axis=0))
+    _, dens_err, _ = statistics.block_estimate(lambda s: depth_density(counts[s].sum(axis=0))[0], n, blocks)
+    _, wm_err, _ = statistics.block_estimate(lambda s: depth_density(counts[s].sum(axis=0))[1], n, blocks)
+    out["profiles"]["depth_density"] = {"x": ((np.arange(nb) + 0.5) * depth / nb).tolist(),
+                                        "value": _finite_list(dens), "error": _finite_list(dens_err),
+                                        "z_range": list(DEPTH_Z)}
+    inner, wall, middle = depth_windows(nb)
+    S["depth_wall_to_middle"] = scalar(ratio_wm, wm_err, "-",
+                                       f"particle centres at {DEPTH_Z[0]:g} < z < {DEPTH_Z[1]:g} m in {nb} depth bins: "
+                                       f"bins {wall[0]}, {wall[1]} over bins {middle[0]}-{middle[-1]}; blocks")
 
     # ---- bubbles ------------------------------------------------------------------
     dy, dz = case.box[1] / cells[1], case.box[2] / cells[2]

@@ -11,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt   # noqa: E402
 import numpy as np                # noqa: E402
 
-from . import compare             # noqa: E402
+from . import compare, flow_pattern   # noqa: E402
 
 ROWS = [
     ("bed_height_mean", "mean bed height", 100, "cm"),
@@ -30,6 +30,7 @@ ROWS = [
     ("cells_above_eps_max", "cell-frames above eps_max", 1, ""),
     ("frames_above_eps_max_tol", "frames with a cell above eps_max + 0.01", 1, ""),
     ("particles_outside_box", "particles outside the box (most in a frame)", 1, ""),
+    ("depth_wall_to_middle", "particle density across the depth, wall bins / middle bins", 1, ""),
     ("wall_per_simulated_s", "wall s per simulated s", 1, "s"),
     ("cpu_per_simulated_s", "CPU s per simulated s", 1, "s"),
 ]
@@ -115,6 +116,91 @@ def plot_velocity(columns, path):
         ax.set_ylabel("v_z [m/s]")
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def _heights(columns):
+    """The v_z profile keys of the columns, lowest first."""
+    keys = {k for _, m in columns for k in flow_pattern.velocity_heights(m)}
+    return sorted(keys, key=lambda k: next(m["profiles"][k].get("height", 0) for _, m in columns
+                                           if k in m["profiles"]))
+
+
+def plot_circulation(columns, path):
+    """Issue 22 (A): at each velocity height, each column's mean v_z at the
+    left wall, in the centre, at the right wall, and the circulation (centre
+    minus both walls), with their error bars (flow_pattern.py)."""
+    keys = _heights(columns)
+    fig, axes = plt.subplots(1, max(len(keys), 1), figsize=(5.5 * max(len(keys), 1), 4), squeeze=False)
+    names = ["wall y = 0", "centre", "wall y = W", "centre - walls"]
+    parts = ["left", "centre", "right", "circulation"]
+    width = 0.8 / max(len(columns), 1)
+    for ax, key in zip(axes[0], keys):
+        for j, (name, m) in enumerate(columns):
+            if key not in m["profiles"]:
+                continue
+            c = flow_pattern.circulation(m["profiles"][key])
+            x = np.arange(len(parts)) - 0.4 + width * (j + 0.5)
+            ax.bar(x, [c[p]["value"] for p in parts], width, yerr=[c[p]["error"] for p in parts],
+                   capsize=2, color=f"C{j}", label=name)
+        ax.axhline(0, color="0.5", lw=0.8)
+        ax.set_xticks(np.arange(len(parts)))
+        ax.set_xticklabels(names)
+        ax.set_title(f"circulation at z = {compare._height_label(key)}: mean v_z of the windows")
+        ax.set_ylabel("v_z [m/s]")
+        ax.grid(alpha=0.3, axis="y")
+    axes[0, 0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def plot_wall_zone(columns, path):
+    """Issue 22 (B): the time-averaged solids fraction across the width, over
+    the map rows of the wall-zone contrast, with the side-wall and centre
+    windows shaded; and the particle-centre density across the depth where
+    a column has it (metrics version 5)."""
+    with_depth = [(j, n, m) for j, (n, m) in enumerate(columns) if "depth_density" in m["profiles"]]
+    fig, axes = plt.subplots(1, 2 if with_depth else 1, figsize=(11 if with_depth else 6, 4), squeeze=False)
+    ax = axes[0, 0]
+    width = None
+    for j, (name, m) in enumerate(columns):   # colour C<j>: the same column in every panel
+        if "eps_s_mean" not in m.get("maps", {}):
+            continue
+        eps = np.array(m["maps"]["eps_s_mean"])
+        dy, dz = m["maps"]["cell_size"]
+        contrast, _, _, rows, _, _ = flow_pattern.contrast_of_map(eps, dy, dz)
+        y = (np.arange(eps.shape[0]) + 0.5) * dy
+        width = eps.shape[0] * dy
+        ax.plot(y * 100, eps[:, rows].mean(axis=1), marker="o", ms=3, color=f"C{j}",
+                label=f"{name}: contrast {contrast:+.3f}")
+    if width:
+        w = flow_pattern.WALL_FRACTION * width * 100
+        ax.axvspan(0, w, color="0.85", zorder=0)
+        ax.axvspan(width * 100 - w, width * 100, color="0.85", zorder=0)
+        ax.axvspan(flow_pattern.CENTRE[0] * width * 100, flow_pattern.CENTRE[1] * width * 100, color="0.93", zorder=0)
+    lo, hi = flow_pattern.ROWS_Z
+    ax.set(xlabel="y [cm] (shaded: side-wall and centre windows)",
+           ylabel=f"solids fraction, time-averaged, z = {lo * 100:g}-{hi * 100:g} cm",
+           title="wall zone: side walls minus centre")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    if with_depth:
+        ax = axes[0, 1]
+        for j, name, m in with_depth:
+            p = m["profiles"]["depth_density"]
+            x = np.array(p["x"]) * 1000
+            ratio = m["scalars"].get("depth_wall_to_middle", {}).get("value", float("nan"))
+            ax.errorbar(x, _values(p), yerr=_errors(p), marker="o", ms=3, capsize=2, color=f"C{j}",
+                        label=f"{name}: wall/middle {ratio:.2f}")
+        ax.axhline(1, color="0.5", lw=0.8)
+        zr = with_depth[0][2]["profiles"]["depth_density"].get("z_range", [0.02, 0.15])
+        ax.set(xlabel="x (depth) [mm]", ylabel="particle centres per bin / mean of the inner bins",
+               title=f"density across the depth, z = {zr[0] * 100:g}-{zr[1] * 100:g} cm")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
@@ -212,7 +298,18 @@ def plot_snapshots(snapshots, times, box, path):
 
 
 def _tolerance_text(kind, tol):
+    if kind == "ratio":
+        return f">= {tol:.0%} of DEM"
+    if kind == "sign":
+        return "centre > 0, each wall < 0"
     return f"{tol:.0%}" if kind == "rel" else (f"{tol:g} RMS" if kind == "rms" else f"<= eps_max + {tol:g}")
+
+
+def _pattern(parts):
+    """centre +0.054, walls -0.039 / -0.048: the three means of a sign row."""
+    if not parts:
+        return "-"
+    return f"centre {parts['centre']:+.3f}, walls {parts['left']:+.3f} / {parts['right']:+.3f}"
 
 
 def _difference(r):
@@ -221,6 +318,10 @@ def _difference(r):
         return "n/a"
     if r["kind"] == "rel":
         text = f"{r['difference']:+.1%}"
+    elif r["kind"] == "ratio":
+        text = f"{r['difference']:.0%} of DEM"
+    elif r["kind"] == "sign":
+        text = _pattern(r["parts"]["candidate"])
     elif r["kind"] == "rms":
         text = f"{r['difference']:.3f}"
     else:
@@ -236,6 +337,8 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes, against_d
     plot_maps(columns, os.path.join(plots, "porosity-maps.png"))
     plot_profiles(columns, os.path.join(plots, "solids-fraction-vs-height.png"))
     plot_velocity(columns, os.path.join(plots, "velocity-profiles.png"))
+    plot_circulation(columns, os.path.join(plots, "circulation.png"))
+    plot_wall_zone(columns, os.path.join(plots, "wall-zone.png"))
     plot_bubbles(columns, os.path.join(plots, "bubbles.png"))
     plot_series(columns, os.path.join(plots, "bed-height-and-pressure.png"))
     if snapshots:
@@ -251,17 +354,38 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes, against_d
         label = f"{what} [{unit}]" if unit else what
         lines.append(f"| {label} | " + " | ".join(_fmt(m["scalars"].get(key), scale) for _, m in columns) + " |")
     lines.append("| W/A [Pa] | " + " | ".join(f"{m['weight_per_area']:.0f}" for _, m in columns) + " |")
+    # issue 22: the circulation and the wall zone, from the profiles and the map (flow_pattern.py)
+    for key in _heights(columns):
+        for part, what in (("circulation", "circulation, centre - walls"), ("centre", "v_z centre"),
+                           ("left", "v_z wall y = 0"), ("right", "v_z wall y = W")):
+            lines.append(f"| {what} at {compare._height_label(key)} [m/s] | " + " | ".join(
+                _fmt(flow_pattern.circulation(m["profiles"][key])[part]) if key in m["profiles"] else "-"
+                for _, m in columns) + " |")
+    lines.append("| wall-zone contrast (eps_s side walls - centre, 2-15 cm) | " +
+                 " | ".join(_fmt(flow_pattern.wall_zone_contrast(m)) for _, m in columns) + " |")
     lines += ["", "## CPM-SS against DEM: the tolerances", ""]
     if checks:
-        lines.append("Lengths in cm, pressures in Pa, as above.")
+        lines.append("Lengths in cm, pressures in Pa, velocities in m/s, as above.")
         lines.append("")
         lines.append("| metric | CPM-SS | DEM | difference | error of the difference | tolerance | holds |")
         lines.append("|---|---|---|---|---|---|---|")
         for r in checks:
+            a = b = None
             if r["kind"] == "rel":
                 diff = "-" if r["difference"] is None else f"{r['difference']:+.1%}"
                 err = "-" if r["error"] is None or not np.isfinite(r["error"]) else f"{r['error']:.1%}"
                 tol = f"{r['tolerance']:.0%}"
+            elif r["kind"] == "ratio":
+                d = r["difference"]
+                diff = "-" if d is None or not np.isfinite(d) else f"{d:.0%} of DEM"
+                err = "-" if r["error"] is None or not np.isfinite(r["error"]) else f"{r['error']:.0%}"
+                tol = _tolerance_text("ratio", r["tolerance"])
+            elif r["kind"] == "sign":
+                d = r["difference"]
+                diff = "-" if d is None or not np.isfinite(d) else f"{d:+.3f} m/s (smallest of centre, -walls)"
+                err = "-" if r["error"] is None or not np.isfinite(r["error"]) else f"{r['error']:.3f}"
+                tol = _tolerance_text("sign", r["tolerance"])
+                a, b = _pattern(r["parts"]["candidate"]), _pattern(r["parts"]["reference"])
             elif r["kind"] == "rms":
                 diff = f"{r['difference']:.3f} RMS ({r['note']})"
                 err = f"{r['error']:.3f}" if np.isfinite(r["error"]) else "-"
@@ -271,9 +395,13 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes, against_d
                 err, tol = "-", f"<= {r['tolerance']:+g}"
             held = "n/a" if r["ok"] is None else ("yes" if r["ok"] else "**no**")
             scale = SCALES.get(r["key"], 1)
-            a = _fmt(r["candidate"], scale) if r["candidate"] else "-"
-            b = _fmt(r["reference"], scale) if r["reference"] else "-"
+            a = a or (_fmt(r["candidate"], scale) if r["candidate"] else "-")
+            b = b or (_fmt(r["reference"], scale) if r["reference"] else "-")
             lines.append(f"| {r['what']} | {a} | {b} | {diff} | {err} | {tol} | {held} |")
+        lines += ["", "The circulation is the mean v_z of the centre cells (y in the middle third) minus that of "
+                  "the cells within 2/15 of the width of either side wall; the wall-zone contrast the "
+                  "time-averaged eps_s of the side-wall columns minus the centre columns, 2-15 cm "
+                  "(docs/validation.md, \"Circulation and wall zone\")."]
         held = [r for r in checks if r["ok"]]
         missed = [r for r in checks if r["ok"] is False]
         lines += ["", f"**{len(held)} of {len(checks)} tolerances hold.**" +
@@ -290,6 +418,7 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes, against_d
                   "| metric | tolerance | " + " | ".join(name for name, _ in against_dem) + " |",
                   "|---|---|" + "---|" * len(against_dem)]
         for i, (key, what, kind, tol) in enumerate(compare.TOLERANCES):
+            what = against_dem[0][1][i]["what"]   # with the velocity height filled in
             tol_text = _tolerance_text(kind, tol)
             lines.append(f"| {what} | {tol_text} | " + " | ".join(_difference(rows[i]) for _, rows in against_dem) + " |")
     if precision:
@@ -301,6 +430,8 @@ def write(out_dir, case, columns, checks, precision, snapshots, notes, against_d
               "![porosity maps](plots/porosity-maps.png)", "",
               "![solids fraction against height](plots/solids-fraction-vs-height.png)", "",
               "![velocity profiles](plots/velocity-profiles.png)", "",
+              "![circulation](plots/circulation.png)", "",
+              "![wall zone](plots/wall-zone.png)", "",
               "![bubbles](plots/bubbles.png)", "",
               "![bed height and pressure drop](plots/bed-height-and-pressure.png)", ""]
     if snapshots:

@@ -152,7 +152,9 @@ def fake_metrics(height=0.2, std=0.02, d=0.03, dp=2230.0, eps_max=0.63):
     z = (np.arange(90) + 0.5) * 0.005
     prof = np.where(z < 0.2, 0.55, 0.0)   # the profile does not follow `height`: one change at a time
     y = list((np.arange(15) + 0.5) * 0.01)
-    v = list(0.2 * np.cos(2 * np.pi * np.array(y) / 0.15))
+    v = list(-0.2 * np.cos(2 * np.pi * np.array(y) / 0.15))   # up in the centre, down at the walls
+    # a denser wall zone: eps_s 0.5 in the two columns at each wall, 0.4 between, up to 20 cm
+    eps = np.where(np.isin(np.arange(15), [0, 1, 13, 14])[:, None], 0.5, 0.4) * ((np.arange(45) + 0.5) * 0.01 < 0.2)[None, :]
 
     def s(value, err=0.0):
         return {"value": value, "error": err, "unit": "", "method": ""}
@@ -162,7 +164,8 @@ def fake_metrics(height=0.2, std=0.02, d=0.03, dp=2230.0, eps_max=0.63):
                         "eps_s_max": s(eps_max)},
             "profiles": {"eps_s_z": {"z": list(z), "value": list(prof), "error": [0.001] * 90},
                          "vz_6cm": {"y": y, "value": v, "error": [0.005] * 15, "height": 0.06},
-                         "vz_12cm": {"y": y, "value": v, "error": [0.005] * 15, "height": 0.12}}}
+                         "vz_12cm": {"y": y, "value": v, "error": [0.005] * 15, "height": 0.12}},
+            "maps": {"eps_s_mean": eps.tolist(), "cell_size": [0.01, 0.01]}}
 
 
 # (metric, fake_metrics argument, its reference value, signed relative tolerance)
