@@ -52,8 +52,10 @@ for part in parts:
         fail(f"{part}: velocity profiles missing or with empty bins: {vz}")
     print(f"check_validation_report.py: {part}: {len(s)} metrics, all finite")
 checks = json.load(open(os.path.join(out, "checks.json")))["checks"]
-if len(checks) != 7:
-    fail(f"{len(checks)} tolerance checks in checks.json, expected 7")
+# the seven tolerances of the validation issue and the five flow-pattern
+# checks of issue 22 (validation/cfdcpm_validation/compare.py TOLERANCES)
+if len(checks) != 12:
+    fail(f"{len(checks)} tolerance checks in checks.json, expected 12")
 if "## CPM-SS against DEM: the tolerances" not in text:
     fail("report.md has no tolerance table")
 print("check_validation_report.py: OK")
