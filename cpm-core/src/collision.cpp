@@ -19,6 +19,15 @@ const std::vector<std::string>& minModNames() {
   return names;
 }
 
+const std::vector<std::string>& relativeReferenceNames() {
+  static const std::vector<std::string> names = {"geometric", "mass"};
+  return names;
+}
+
+RelativeReference relativeReferenceFromName(const std::string& name) {
+  return static_cast<RelativeReference>(detail::nameIndex("relative velocity reference", name, relativeReferenceNames()));
+}
+
 // The enumerators are in the order of the name lists.
 MinModVariant minModFromName(const std::string& name) {
   return static_cast<MinModVariant>(detail::nameIndex("minmod", name, minModNames()));
@@ -225,19 +234,21 @@ std::size_t viscousCellForces(const Grid& grid, const double* tau, const double*
 }
 
 void CollisionFieldStorage::pack(const Grid& grid, const CellFields& cells, const FaceVectorField& pressureGradient,
-                                 const FaceVectorField& epsGradient) {
+                                 const FaceVectorField& epsGradient, RelativeReference reference) {
   cell.resize(kCollisionCellStride * grid.numCells());
   const double invCellVolume = 1.0 / grid.cellVolume();
   for (std::size_t c = 0; c < grid.numCells(); ++c) {
     double* out = &cell[kCollisionCellStride * c];
     const double eps = cells.epsS[c];
     const double perVolume = eps > 0.0 ? invCellVolume / eps : 0.0;   // eq. 29: 1 / (eps_s,c V_cell)
+    const double bulk = cells.bulkDensity[c];
+    const double velocityScale = reference == RelativeReference::MassWeighted ? bulk : 1.0;
     out[0] = eps;
     for (int a = 0; a < 3; ++a) {
-      out[1 + a] = cells.solidsVelocity[3 * c + a];
+      out[1 + a] = velocityScale * cells.solidsVelocity[3 * c + a];   // U_s, or the momentum per volume
       out[4 + a] = cells.viscousForce[3 * c + a] * perVolume;
     }
-    out[7] = 0.0;   // padding
+    out[7] = bulk;
   }
   for (int a = 0; a < 3; ++a) {
     face[a].resize(kCollisionFaceStride * grid.numFaces(a));
@@ -268,7 +279,13 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
     const double epsAtParticle = std::max(atParticle[0], 1e-12);
     const double density = mass / volume;
     const Vec3 duI = -dt * gradP / (density * epsAtParticle);   // eq. 26
-    const Vec3 relative = velocity - Vec3(atParticle[1], atParticle[2], atParticle[3]);   // du_rel, section 7a
+    // du_rel, section 7a, against sum_c w_ic U_s,c or (MassWeighted) the
+    // mapped momentum over the mapped mass at the particle (its own mass is
+    // in the latter, so it is positive wherever there is a particle)
+    Vec3 reference(atParticle[1], atParticle[2], atParticle[3]);
+    if (options.relativeReference == RelativeReference::MassWeighted)
+      reference = atParticle[7] > 0.0 ? Vec3(reference / atParticle[7]) : Vec3::Zero();
+    const Vec3 relative = velocity - reference;
     const LimitedCorrection limited =
         limitPressureCorrection(duI, velocity, relative, gradEps, options.restitution, options.limiter,
                                 options.minMod);

@@ -13,6 +13,12 @@ Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t pa
       cellSums_(kCellSumStride * grid.numCells(), 0.0), cells_(grid.numCells()), cellStart_(grid.numCells() + 1) {
   counted_ = grid_.allCells();
   if (!(options.dt > 0.0)) throw std::invalid_argument("cpm::Stepper: dt must be positive");
+  impactWalls_ = impactWalls(options_.walls, options_.wallFriction);
+  if (options_.wallPacking == WallPacking::Reachable) {
+    if (!(options_.wallReach >= 0.0) || !(options_.wallReach < 0.5 * grid_.minSpacing()))
+      throw std::invalid_argument("cpm::Stepper: the wall reach (particle radius) must be in [0, h/2)");
+    packingFraction_.assign(grid_.numCells(), 0.0);
+  }
   pressureGradient_.resize(grid_);
   epsGradient_.resize(grid_);
   reserve(particleCapacity);
@@ -36,6 +42,7 @@ std::size_t Stepper::cellBufferBytes() const {
                             &cells_.pressure, &cells_.strainRate, &cells_.viscousCoefficient, &cells_.viscousStress,
                             &cells_.viscousForce})
     bytes += bytesOf(*field);
+  bytes += bytesOf(packingFraction_);
   for (int a = 0; a < 3; ++a)
     bytes += bytesOf(pressureGradient_.component[a]) + bytesOf(epsGradient_.component[a]) +
              bytesOf(collisionFields_.face[a]);
@@ -66,7 +73,7 @@ void Stepper::sortByHomeCell(std::size_t n) {
 
 std::size_t Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing, bool withWalls) {
   ensureCapacity(p.size());
-  return halfKickAndDrift(p, forcing, options_.dt, &grid_, withWalls ? &options_.walls : nullptr);   // Table 2, steps 1-2
+  return halfKickAndDrift(p, forcing, options_.dt, &grid_, withWalls ? &impactWalls_ : nullptr);   // Table 2, steps 1-2
 }
 
 void Stepper::accumulate(const ParticleArrays& p) {
@@ -79,16 +86,25 @@ void Stepper::accumulate(const ParticleArrays& p) {
 
 void Stepper::finalise() {
   finaliseCellStatistics(grid_, cellSums_.data(), options_.statistics, cells_);   // sections 4, 5 (b)
-  evaluateCellStress(*stress_, cells_);                                           // section 6
+  const double* packing = cells_.epsS.data();
+  if (options_.wallPacking == WallPacking::Reachable) {   // section 4: what the stress sees at walls
+    reachableFraction(grid_, options_.walls, options_.wallReach, cells_.epsS.data(), packingFraction_.data());
+    packing = packingFraction_.data();
+  }
+  evaluateCellStress(*stress_, cells_, packing);                                  // section 6
   viscousCapped_ = capViscousStress(grid_, options_.dt, options_.collision.maxViscousDiffusionNumber, cells_, &counted_);
   faceGradient(grid_, cells_.pressure.data(), pressureGradient_);                 // section 7a
-  faceGradient(grid_, cells_.epsS.data(), epsGradient_);
+  faceGradient(grid_, packing, epsGradient_);
   const StickLimit stick{cells_.solidsVelocity.data(), cells_.bulkDensity.data(), options_.dt};
   viscousLimitedFaces_ = viscousCellForces(
       grid_, cells_.viscousStress.data(), cells_.epsS.data(), options_.collision.wallStress,
       cells_.viscousForce.data(),
       options_.collision.viscousLimit == ViscousLimit::Stick ? &stick : nullptr, &counted_);   // section 7b, eq. 28
-  collisionFields_.pack(grid_, cells_, pressureGradient_, epsGradient_);
+  wallFrictionBounded_ = 0;
+  if (options_.wallFriction == WallFriction::Continuum)   // section 9: the walls' Coulomb traction
+    wallFrictionBounded_ = wallFrictionForces(grid_, options_.walls, cells_.pressure.data(), cells_.bulkDensity.data(),
+                                              cells_.solidsVelocity.data(), options_.dt, cells_.viscousForce.data());
+  collisionFields_.pack(grid_, cells_, pressureGradient_, epsGradient_, options_.collision.relativeReference);
 }
 
 void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forcing) {
@@ -103,7 +119,7 @@ void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forci
 StepReport Stepper::applyCollisions(const ParticleArrays& p, bool withWalls) {
   const CollisionCounts counts = applyCollisionUpdates(
       grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(), options_.dt, options_.collision,
-      options_.positionUpdate == PositionUpdate::Corrected, withWalls ? &options_.walls : nullptr);
+      options_.positionUpdate == PositionUpdate::Corrected, withWalls ? &impactWalls_ : nullptr);
   StepReport report;
   report.limitedCorrections = counts.limited;
   report.wrongDirection = counts.wrongDirection;
@@ -111,12 +127,13 @@ StepReport Stepper::applyCollisions(const ParticleArrays& p, bool withWalls) {
   return report;
 }
 
-std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, options_.walls, p); }
+std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, impactWalls_, p); }
 
 StepReport Stepper::endStep(const ParticleArrays& p) {
   StepReport report = applyCollisions(p, true);
   report.viscousCappedCells = viscousCapped_;
   report.viscousLimitedFaces = viscousLimitedFaces_;
+  report.wallFrictionBounded = wallFrictionBounded_;
   return report;
 }
 

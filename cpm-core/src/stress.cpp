@@ -93,12 +93,16 @@ Mat3 strainRateDeviator(const Mat3& gradU) {
 }
 
 void evaluateCellStress(const StressModel& model, CellFields& cells) {
+  evaluateCellStress(model, cells, cells.epsS.data());
+}
+
+void evaluateCellStress(const StressModel& model, CellFields& cells, const double* packing) {
   using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
   for (std::size_t c = 0; c < cells.numCells(); ++c) {
     const Mat3 gradU = Eigen::Map<const RowMat3>(&cells.velocityGradient[9 * c]);
     const Mat3 s = strainRateDeviator(gradU);
     const double sDotS = s.squaredNorm();   // S:S
-    const double p = model.pressure(cells.epsS[c], cells.theta[c]);
+    const double p = model.pressure(packing[c], cells.theta[c]);
     cells.pressure[c] = p;
     cells.strainRate[c] = std::sqrt(sDotS);
     const double coefficient = model.viscousCoefficient(p, sDotS, cells.theta[c]);   // 2 eps_s mu_s

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "names.hpp"
+
 namespace cpm {
 
 Vec3 wallCollisionVelocity(const Vec3& v, const Vec3& n, const WallParameters& wall) {
@@ -42,6 +44,78 @@ int applyWallsToParticle(const Grid& grid, const WallSet& walls, double* r, doub
     r[axis] = plane + side * radius;   // back to contact [choice]
   }
   return collisions;
+}
+
+const std::vector<std::string>& wallFrictionNames() {
+  static const std::vector<std::string> names = {"impulse", "continuum"};
+  return names;
+}
+
+WallFriction wallFrictionFromName(const std::string& name) {
+  return static_cast<WallFriction>(detail::nameIndex("wall friction", name, wallFrictionNames()));
+}
+
+WallSet impactWalls(const WallSet& walls, WallFriction friction) {
+  WallSet out = walls;
+  if (friction == WallFriction::Continuum)
+    for (auto& w : out) w.friction = 0.0;   // section 9: the traction of wallFrictionForces replaces eq. 32's
+  return out;
+}
+
+void reachableFraction(const Grid& grid, const WallSet& walls, double reach, const double* epsS, double* out) {
+  const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
+  // 1 / f per axis and layer: the first and the last layer of each axis
+  // (the same layer when n = 1, where both walls take their share)
+  double inverse[3][2];
+  for (int a = 0; a < 3; ++a) {
+    const double share = reach / grid.spacing(a);
+    const double lo = walls[2 * a].enabled ? share : 0.0, hi = walls[2 * a + 1].enabled ? share : 0.0;
+    inverse[a][0] = 1.0 / (1.0 - lo - (n[a] == 1 ? hi : 0.0));
+    inverse[a][1] = 1.0 / (1.0 - hi - (n[a] == 1 ? lo : 0.0));
+  }
+  const auto factor = [&](int a, int i) {
+    return i == 0 ? inverse[a][0] : i == n[a] - 1 ? inverse[a][1] : 1.0;
+  };
+  std::size_t c = 0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i, ++c) out[c] = epsS[c] * (factor(0, i) * factor(1, j) * factor(2, k));
+}
+
+std::size_t wallFrictionForces(const Grid& grid, const WallSet& walls, const double* pressure,
+                               const double* bulkDensity, const double* solidsVelocity, double dt, double* force) {
+  const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
+  const auto rubs = [&](int face) { return walls[face].enabled && walls[face].friction > 0.0; };
+  const double cellVolume = grid.cellVolume();
+  std::size_t bounded = 0;
+  std::size_t c = 0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i, ++c) {
+        if (!(pressure[c] > 0.0)) continue;   // no contact stress: nothing presses on the wall
+        const int ijk[3] = {i, j, k};
+        int faces[6], count = 0;
+        for (int a = 0; a < 3; ++a) {
+          if (ijk[a] == 0 && rubs(2 * a)) faces[count++] = 2 * a;
+          if (ijk[a] == n[a] - 1 && rubs(2 * a + 1)) faces[count++] = 2 * a + 1;
+        }
+        if (count == 0) continue;
+        const double mass = bulkDensity[c] * cellVolume;
+        bool hit = false;
+        for (int q = 0; q < count; ++q) {
+          const int axis = faces[q] / 2;
+          Vec3 slip(solidsVelocity + 3 * c);
+          slip[axis] = 0.0;   // the wall layer's tangential velocity
+          const double speed = slip.norm();
+          if (!(speed > 0.0)) continue;
+          const double coulomb = walls[faces[q]].friction * pressure[c] * grid.faceArea(axis);   // mu_w p_s A
+          const double bound = mass * speed / (count * dt);   // never reverses the slip within a step
+          hit = hit || coulomb > bound;
+          Eigen::Map<Vec3>(force + 3 * c) -= std::min(coulomb, bound) / speed * slip;
+        }
+        bounded += hit;
+      }
+  return bounded;
 }
 
 std::size_t applyWalls(const Grid& grid, const WallSet& walls, const ParticleArrays& p) {

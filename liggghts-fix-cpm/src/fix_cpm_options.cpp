@@ -12,6 +12,7 @@
 
 #include "cpm/collision.hpp"
 #include "cpm/stress.hpp"
+#include "cpm/walls.hpp"
 
 namespace cfdcpm {
 
@@ -159,6 +160,12 @@ const std::map<std::string, Handler>& handlers() {
              if (faces[f + 1] == face) o.walls[f] = w;
          }
        }},
+      {"relative_velocity",
+       [](ArgReader& r, FixCpmOptions& o) { o.relativeVelocity = r.choice("reference", cpm::relativeReferenceNames()); }},
+      {"wall_friction",
+       [](ArgReader& r, FixCpmOptions& o) { o.wallFriction = r.choice("wall friction", cpm::wallFrictionNames()); }},
+      {"wall_fraction",
+       [](ArgReader& r, FixCpmOptions& o) { o.wallFraction = r.choice("wall-cell solids fraction", {"fold", "reachable"}); }},
       {"gas", [](ArgReader& r, FixCpmOptions& o) { o.coupled = r.choice("gas mode", {"none", "coupled"}) == "coupled"; }},
       {"vtk",
        [](ArgReader& r, FixCpmOptions& o) {

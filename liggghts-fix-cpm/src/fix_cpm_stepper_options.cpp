@@ -27,6 +27,10 @@ cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const Pa
   s.collision.maxViscousDiffusionNumber = o.viscousCap;
   s.collision.viscousLimit = o.viscousStickLimit ? cpm::ViscousLimit::Stick : cpm::ViscousLimit::None;
   s.collision.wallStress = o.viscousWallAdjacent ? cpm::WallFaceStress::AdjacentCell : cpm::WallFaceStress::Zero;
+  s.collision.relativeReference = cpm::relativeReferenceFromName(o.relativeVelocity);
+  s.wallFriction = cpm::wallFrictionFromName(o.wallFriction);   // section 9
+  s.wallPacking = o.wallFraction == "reachable" ? cpm::WallPacking::Reachable : cpm::WallPacking::Fold;   // section 4
+  s.wallReach = 0.5 * particles.meanDiameter;
   s.collision.pressurePart = o.correction == "both" || o.correction == "pressure";
   s.collision.viscousPart = o.correction == "both" || o.correction == "viscous";
   s.statisticsVelocity = o.statisticsFromFullStep ? cpm::StatisticsVelocity::FullStep : cpm::StatisticsVelocity::HalfStep;

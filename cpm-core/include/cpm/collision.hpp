@@ -56,6 +56,17 @@ enum class WallFaceStress { AdjacentCell, Zero };
 // None (default, with the cap): the plain eq. 28 sum.
 enum class ViscousLimit { Stick, None };
 
+// The local mean velocity that du_rel of section 7a is taken against
+// [choice]: Geometric (default): sum_c w_ic U_s,c, every corner with its
+// full trilinear weight, so a nearly empty bubble cell counts as much as
+// the dense roof beside it. MassWeighted: sum_c w_ic M_c U_s,c / sum_c w_ic M_c
+// (the mapped momentum over the mapped mass at the particle, as OpenFOAM's
+// averaging interpolates a mean velocity): the velocity of the material
+// around the particle (docs/model.md section 7).
+enum class RelativeReference { Geometric, MassWeighted };
+RelativeReference relativeReferenceFromName(const std::string& name);   // "geometric" | "mass"
+const std::vector<std::string>& relativeReferenceNames();
+
 struct CollisionOptions {
   double restitution = 0.97;                 // e, particle-particle (Table 3)
   LimiterVariant limiter = LimiterVariant::Absolute;
@@ -64,6 +75,7 @@ struct CollisionOptions {
   // dry pour-and-settle test passes with them (docs/cpm-core.md choice 12).
   WallFaceStress wallStress = WallFaceStress::AdjacentCell;
   ViscousLimit viscousLimit = ViscousLimit::None;
+  RelativeReference relativeReference = RelativeReference::Geometric;
   bool pressurePart = true;                  // apply du_I' (section 7a)
   bool viscousPart = true;                   // apply du_II (section 7b)
   // [choice] stability cap of the explicit viscous update (section 7b), the
@@ -139,7 +151,11 @@ std::size_t viscousCellForces(const Grid& grid, const double* viscousStress, con
 // 8 corners (and one per face axis) fetches it all:
 //  cell[8c .. 8c+6]   = eps_s, U_s (3), F_c / (eps_s,c V_cell) (3)   (eq. 29 per unit particle volume:
 //                       F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell), so that sum_i F_i = sum_c F_c);
-//                       8c+7 = 0, padding: 8 doubles per cell interpolate as 4 SSE2 pairs
+//                       8c+7 = rho_p eps_s,c (mapped mass per volume). With
+//                       RelativeReference::MassWeighted 8c+1..3 hold rho_p eps_s,c U_s,c
+//                       instead (the mapped momentum per volume), so that the
+//                       interpolated ratio is the mass-weighted mean. 8 doubles per
+//                       cell interpolate as 4 SSE2 pairs
 //  face[a][2f, 2f+1]  = d p_s / d x_a, d eps_s / d x_a on face f of axis a
 constexpr int kCollisionCellStride = 8;
 constexpr int kCollisionFaceStride = 2;
@@ -152,7 +168,7 @@ struct CollisionFields {
 struct CollisionFieldStorage {
   std::vector<double> cell, face[3];
   void pack(const Grid& grid, const CellFields& cells, const FaceVectorField& pressureGradient,
-            const FaceVectorField& epsGradient);
+            const FaceVectorField& epsGradient, RelativeReference reference = RelativeReference::Geometric);
   CollisionFields view() const { return {cell.data(), {face[0].data(), face[1].data(), face[2].data()}}; }
 };
 

@@ -44,6 +44,17 @@ enum class PositionUpdate { Corrected, Verlet };
 // choice 12).
 enum class StatisticsVelocity { FullStep, HalfStep };
 
+// The solids fraction that the stress of section 6 (and the
+// denser-packing test of section 7a) sees in wall cells [choice]:
+// Fold (default): the mapped eps_s of section 4. Reachable: the mapped eps_s
+// over the cell's reachable fraction prod_a (1 - r/h_a) along each axis
+// with a wall at the cell (r: wallReach, the mean particle radius).
+// Particle centres stay r from a wall, so uniformly spread centres map to
+// (1 - r/h) of the bulk value there; Reachable reads such a packing as
+// uniform (docs/model.md section 4). The gas and the mass and momentum
+// mapping keep the mapped values.
+enum class WallPacking { Fold, Reachable };
+
 struct StepperOptions {
   double dt = 2e-4;                 // Table 3 fluid time step [s]
   std::string stressModel = "ss";   // see stressModelNames()
@@ -53,6 +64,9 @@ struct StepperOptions {
   PositionUpdate positionUpdate = PositionUpdate::Corrected;
   StatisticsVelocity statisticsVelocity = StatisticsVelocity::HalfStep;   // docs/cpm-core.md choice 12
   WallSet walls{};                  // xlo xhi ylo yhi zlo zhi, Table 3 defaults
+  WallFriction wallFriction = WallFriction::Impulse;   // section 9
+  WallPacking wallPacking = WallPacking::Fold;         // section 4
+  double wallReach = 1.25e-3;       // r of WallPacking::Reachable [m] (Table 3's radius)
 };
 
 struct StepReport {
@@ -61,6 +75,7 @@ struct StepReport {
   std::size_t wallCollisions = 0;       // section 9 collisions
   std::size_t viscousCappedCells = 0;   // cells whose viscous coefficient hit the stability cap
   std::size_t viscousLimitedFaces = 0;  // face components whose exchange ViscousLimit::Stick cut
+  std::size_t wallFrictionBounded = 0;  // wall cells whose continuum friction was bounded by their slip
 };
 
 class Stepper {
@@ -117,6 +132,7 @@ class Stepper {
   // face components cut by ViscousLimit::Stick.
   std::size_t viscousCappedCells() const { return viscousCapped_; }
   std::size_t viscousLimitedFaces() const { return viscousLimitedFaces_; }
+  std::size_t wallFrictionBounded() const { return wallFrictionBounded_; }
   const FaceVectorField& pressureGradient() const { return pressureGradient_; }
   const FaceVectorField& epsGradient() const { return epsGradient_; }
 
@@ -142,6 +158,9 @@ class Stepper {
   CellBox counted_;
   std::size_t viscousCapped_ = 0;
   std::size_t viscousLimitedFaces_ = 0;
+  std::size_t wallFrictionBounded_ = 0;
+  WallSet impactWalls_;                     // options_.walls as the impacts see them (impactWalls())
+  std::vector<double> packingFraction_;     // WallPacking::Reachable: eps_s over the reachable fraction
   // Per particle only the home cell is stored: the stencils and volumes are
   // recomputed where they are used (cheaper than writing and re-reading
   // ~100 bytes per particle; the same function of the same position).

@@ -71,5 +71,8 @@ Mat3 strainRateDeviator(const Mat3& gradU);
 // Section 6 for every cell: p_s, |S| = sqrt(S:S) and tau = 2 eps_s mu_s S
 // from eps_s, grad u_s and Theta already in cells.
 void evaluateCellStress(const StressModel& model, CellFields& cells);
+// The same with the stress taken at packing[c] in place of cells.epsS[c]
+// (WallPacking::Reachable, stepper.hpp).
+void evaluateCellStress(const StressModel& model, CellFields& cells, const double* packing);
 
 }  // namespace cpm

@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "cpm/grid.hpp"
 
@@ -18,6 +20,21 @@ struct WallParameters {
 
 // Faces in the order xlo, xhi, ylo, yhi, zlo, zhi (2*axis + side).
 using WallSet = std::array<WallParameters, 6>;
+
+// How the wall friction mu_w acts (docs/model.md section 9) [choice]:
+// Impulse (the paper's eq. 32, default): at every hard-sphere impact, with
+// the impact's own normal impulse as the load. Continuum: the impacts keep
+// e_w but are frictionless, and each wall cell feels the Coulomb traction
+// mu_w p_s A against the slip of its solids (wallFrictionForces): the
+// load is the solids stress the bed puts on the wall, as in the
+// Johnson-Jackson wall condition of two-fluid models.
+enum class WallFriction { Impulse, Continuum };
+WallFriction wallFrictionFromName(const std::string& name);   // "impulse" | "continuum" (wallFrictionNames())
+const std::vector<std::string>& wallFrictionNames();
+
+// The walls the hard-sphere impacts see under `friction`: the same set for
+// Impulse, the set with mu_w = 0 for Continuum.
+WallSet impactWalls(const WallSet& walls, WallFriction friction);
 
 // Eqs. 31-32 for velocity v and inward unit normal n (pointing into the
 // domain) of a particle touching the wall; returns the post-collision velocity.
@@ -36,5 +53,24 @@ std::size_t applyWalls(const Grid& grid, const WallSet& walls, const ParticleArr
 // applyWalls for one particle (position r, velocity v, both changed in
 // place): the number of wall collisions, for the fused particle loops.
 int applyWallsToParticle(const Grid& grid, const WallSet& walls, double* r, double* v, double radius);
+
+// WallPacking::Reachable (stepper.hpp, docs/model.md section 4): out[c] =
+// epsS[c] / prod_a f_a, f_a = 1 - reach/h_a in a cell layer at an enabled
+// wall of axis a (1 - 2 reach/h_a with walls on both sides of a one-cell
+// axis), else 1. Particle centres stay `reach` from a wall: uniformly
+// spread centres then read the same in wall cells as in the bulk.
+void reachableFraction(const Grid& grid, const WallSet& walls, double reach, const double* epsS, double* out);
+
+// WallFriction::Continuum (docs/model.md section 9): adds to the cell forces
+// `force` (3 per cell, the section 7b viscous cell forces, which are shared
+// to the particles by mass) the friction of every enabled wall face with
+// mu_w > 0 on its wall cells: magnitude mu_w p_s,c A_face against the
+// tangential part of the cell's solids velocity U_s,c, bounded by
+// M_c |U_t| / (k dt) (M_c the mapped solids mass, k the cell's friction
+// faces), so that no wall alone or together reverses the slip within a step.
+// pressure: p_s per cell; bulkDensity: rho_p eps_s per cell; solidsVelocity:
+// U_s (3 per cell). Returns the number of wall cells whose friction hit the bound.
+std::size_t wallFrictionForces(const Grid& grid, const WallSet& walls, const double* pressure,
+                               const double* bulkDensity, const double* solidsVelocity, double dt, double* force);
 
 }  // namespace cpm
