@@ -19,6 +19,12 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 [ $# -ge 4 ] && [ $(( ($# - 2) % 2 )) -eq 0 ] || { sed -n '2,16p' "$0" >&2; exit 2; }
 out=$(mkdir -p "$1" && cd "$1" && pwd); end=$2; shift 2
 from=${CFDCPM_SCREEN_FROM:-2}
+build=${CFDCPM_BUILD_DIR:-$root/build}
+[ -x "$build/bin/cpmFoam" ] || { echo "screen: no $build/bin/cpmFoam: build first (scripts/build.sh)" >&2; exit 2; }
+# what scripts/run-validation.sh sets for its parts
+export PATH="$build/bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+export CFDCPM_CASES_COMMON=$root/cases/common CFDCPM_SCRIPTS=$root/scripts
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 one() {   # NAME KEYWORDS
   local name=$1 keywords=$2 case_dir="$out/$1/case"

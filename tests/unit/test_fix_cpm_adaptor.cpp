@@ -66,6 +66,22 @@ TEST(FixCpmStepperOptions, EveryOptionReachesCpmCore) {
   EXPECT_DOUBLE_EQ(s.walls[5].tangentialRestitution, 0.3);
 }
 
+TEST(FixCpmStepperOptions, TheWallAndReferenceChoicesReachCpmCore) {
+  const cfdcpm::FixCpmOptions o = cfdcpm::parseFixCpmOptions(
+      words("cells 3 15 45 wall_friction continuum relative_velocity mass wall_fraction reachable"));
+  cfdcpm::ParticleProperties particles;
+  particles.meanDiameter = 3e-3;
+  const cpm::StepperOptions s = cfdcpm::toStepperOptions(o, 2e-4, particles);
+  EXPECT_EQ(s.wallFriction, cpm::WallFriction::Continuum);
+  EXPECT_EQ(s.collision.relativeReference, cpm::RelativeReference::MassWeighted);
+  EXPECT_EQ(s.wallPacking, cpm::WallPacking::Reachable);
+  EXPECT_DOUBLE_EQ(s.wallReach, 1.5e-3);   // the mean radius
+  const cpm::StepperOptions d = cfdcpm::toStepperOptions(cfdcpm::parseFixCpmOptions(words("cells 3 15 45")), 2e-4, {});
+  EXPECT_EQ(d.wallFriction, cpm::WallFriction::Impulse);
+  EXPECT_EQ(d.collision.relativeReference, cpm::RelativeReference::Geometric);
+  EXPECT_EQ(d.wallPacking, cpm::WallPacking::Fold);
+}
+
 TEST(FixCpmStepperOptions, DefaultsAreThePapers) {
   const cfdcpm::FixCpmOptions o = cfdcpm::parseFixCpmOptions(words("cells 3 15 45"));
   const cpm::StepperOptions s = cfdcpm::toStepperOptions(o, 2e-4, {});
