@@ -13,7 +13,8 @@ Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t pa
       cellSums_(kCellSumStride * grid.numCells(), 0.0), cells_(grid.numCells()), cellStart_(grid.numCells() + 1) {
   counted_ = grid_.allCells();
   if (!(options.dt > 0.0)) throw std::invalid_argument("cpm::Stepper: dt must be positive");
-  impactWalls_ = impactWalls(options_.walls, options_.wallFriction);
+  driftWalls_ = impactWalls(options_.walls, options_.wallFriction, false);
+  updateWalls_ = impactWalls(options_.walls, options_.wallFriction, true);
   if (options_.wallPacking == WallPacking::Reachable) {
     if (!(options_.wallReach >= 0.0) || !(options_.wallReach < 0.5 * grid_.minSpacing()))
       throw std::invalid_argument("cpm::Stepper: the wall reach (particle radius) must be in [0, h/2)");
@@ -73,7 +74,7 @@ void Stepper::sortByHomeCell(std::size_t n) {
 
 std::size_t Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing, bool withWalls) {
   ensureCapacity(p.size());
-  return halfKickAndDrift(p, forcing, options_.dt, &grid_, withWalls ? &impactWalls_ : nullptr);   // Table 2, steps 1-2
+  return halfKickAndDrift(p, forcing, options_.dt, &grid_, withWalls ? &driftWalls_ : nullptr);   // Table 2, steps 1-2
 }
 
 void Stepper::accumulate(const ParticleArrays& p) {
@@ -119,7 +120,7 @@ void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forci
 StepReport Stepper::applyCollisions(const ParticleArrays& p, bool withWalls) {
   const CollisionCounts counts = applyCollisionUpdates(
       grid_, collisionFields_.view(), p, order_.data(), halfStepVelocity_.data(), options_.dt, options_.collision,
-      options_.positionUpdate == PositionUpdate::Corrected, withWalls ? &impactWalls_ : nullptr);
+      options_.positionUpdate == PositionUpdate::Corrected, withWalls ? &updateWalls_ : nullptr);
   StepReport report;
   report.limitedCorrections = counts.limited;
   report.wrongDirection = counts.wrongDirection;
@@ -127,7 +128,7 @@ StepReport Stepper::applyCollisions(const ParticleArrays& p, bool withWalls) {
   return report;
 }
 
-std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, impactWalls_, p); }
+std::size_t Stepper::applyWalls(const ParticleArrays& p) { return cpm::applyWalls(grid_, updateWalls_, p); }
 
 StepReport Stepper::endStep(const ParticleArrays& p) {
   StepReport report = applyCollisions(p, true);

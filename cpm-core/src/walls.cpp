@@ -47,7 +47,7 @@ int applyWallsToParticle(const Grid& grid, const WallSet& walls, double* r, doub
 }
 
 const std::vector<std::string>& wallFrictionNames() {
-  static const std::vector<std::string> names = {"impulse", "continuum"};
+  static const std::vector<std::string> names = {"impulse", "approach", "continuum"};
   return names;
 }
 
@@ -55,10 +55,12 @@ WallFriction wallFrictionFromName(const std::string& name) {
   return static_cast<WallFriction>(detail::nameIndex("wall friction", name, wallFrictionNames()));
 }
 
-WallSet impactWalls(const WallSet& walls, WallFriction friction) {
+WallSet impactWalls(const WallSet& walls, WallFriction friction, bool afterCollisionUpdate) {
   WallSet out = walls;
-  if (friction == WallFriction::Continuum)
-    for (auto& w : out) w.friction = 0.0;   // section 9: the traction of wallFrictionForces replaces eq. 32's
+  const bool frictionless = friction == WallFriction::Continuum ||   // the traction of wallFrictionForces instead
+                            (friction == WallFriction::Approach && afterCollisionUpdate);   // once per step
+  if (frictionless)
+    for (auto& w : out) w.friction = 0.0;   // section 9
   return out;
 }
 

@@ -130,11 +130,15 @@ TEST(WallFriction, NamesAndImpactWalls) {
   EXPECT_EQ(wallFrictionFromName("impulse"), WallFriction::Impulse);
   EXPECT_THROW(wallFrictionFromName("coulomb"), std::invalid_argument);
   const WallSet walls{};
-  for (const auto& w : impactWalls(walls, WallFriction::Continuum)) {
-    EXPECT_EQ(w.friction, 0.0);
-    EXPECT_EQ(w.restitution, 0.97);
+  EXPECT_EQ(wallFrictionFromName("approach"), WallFriction::Approach);
+  for (bool after : {false, true}) {
+    for (const auto& w : impactWalls(walls, WallFriction::Continuum, after)) {
+      EXPECT_EQ(w.friction, 0.0);
+      EXPECT_EQ(w.restitution, 0.97);
+    }
+    for (const auto& w : impactWalls(walls, WallFriction::Impulse, after)) EXPECT_EQ(w.friction, 0.35);
+    for (const auto& w : impactWalls(walls, WallFriction::Approach, after)) EXPECT_EQ(w.friction, after ? 0.0 : 0.35);
   }
-  for (const auto& w : impactWalls(walls, WallFriction::Impulse)) EXPECT_EQ(w.friction, 0.35);
 }
 
 // One column of cells along z against the xlo wall of a one-cell-deep grid
@@ -182,8 +186,8 @@ TEST(WallFriction, NeverReversesTheSlipInAStep) {
 TEST(WallFriction, ContinuumImpactsRemoveNoTangentialVelocity) {
   // a particle pressed on the zlo wall at every step (the jittering wall layer)
   const Grid g = test::table3Grid();
-  const WallSet impulse = impactWalls(WallSet{}, WallFriction::Impulse);
-  const WallSet continuum = impactWalls(WallSet{}, WallFriction::Continuum);
+  const WallSet impulse = impactWalls(WallSet{}, WallFriction::Impulse, true);
+  const WallSet continuum = impactWalls(WallSet{}, WallFriction::Continuum, false);
   double r1[3] = {0.0075, 0.05, 1.0e-3}, v1[3] = {0.0, 0.1, -0.01};
   double r2[3] = {0.0075, 0.05, 1.0e-3}, v2[3] = {0.0, 0.1, -0.01};
   EXPECT_EQ(applyWallsToParticle(g, impulse, r1, v1, 1.25e-3), 1);

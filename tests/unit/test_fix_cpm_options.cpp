@@ -127,7 +127,7 @@ TEST(FixCpmOptions, ErrorsNameTheProblem) {
       {"cells 3 15 45 viscous_limit cap", "unknown viscous limit 'cap' (valid: stick, none)"},
       {"cells 3 15 45 viscous_wall slip", "unknown viscous wall stress 'slip' (valid: zero, adjacent)"},
       {"cells 3 15 45 statistics_velocity mid", "unknown statistics velocity 'mid' (valid: full, half)"},
-      {"cells 3 15 45 wall_friction coulomb", "unknown wall friction 'coulomb' (valid: impulse, continuum)"},
+      {"cells 3 15 45 wall_friction coulomb", "unknown wall friction 'coulomb' (valid: impulse, approach, continuum)"},
       {"cells 3 15 45 relative_velocity cell", "unknown reference 'cell' (valid: geometric, mass)"},
       {"cells 3 15 45 wall_fraction cut", "unknown wall-cell solids fraction 'cut' (valid: fold, reachable)"},
   };

@@ -159,7 +159,8 @@ class Stepper {
   std::size_t viscousCapped_ = 0;
   std::size_t viscousLimitedFaces_ = 0;
   std::size_t wallFrictionBounded_ = 0;
-  WallSet impactWalls_;                     // options_.walls as the impacts see them (impactWalls())
+  WallSet driftWalls_, updateWalls_;        // options_.walls as the impacts after the drift and after
+                                            // the collision update see them (impactWalls())
   std::vector<double> packingFraction_;     // WallPacking::Reachable: eps_s over the reachable fraction
   // Per particle only the home cell is stored: the stencils and volumes are
   // recomputed where they are used (cheaper than writing and re-reading

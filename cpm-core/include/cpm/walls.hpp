@@ -23,18 +23,23 @@ using WallSet = std::array<WallParameters, 6>;
 
 // How the wall friction mu_w acts (docs/model.md section 9) [choice]:
 // Impulse (the paper's eq. 32, default): at every hard-sphere impact, with
-// the impact's own normal impulse as the load. Continuum: the impacts keep
-// e_w but are frictionless, and each wall cell feels the Coulomb traction
-// mu_w p_s A against the slip of its solids (wallFrictionForces): the
-// load is the solids stress the bed puts on the wall, as in the
-// Johnson-Jackson wall condition of two-fluid models.
-enum class WallFriction { Impulse, Continuum };
-WallFriction wallFrictionFromName(const std::string& name);   // "impulse" | "continuum" (wallFrictionNames())
+// the impact's own normal impulse as the load; a step checks the walls
+// twice, after the drift and after the collision update's corrected
+// position. Approach: eq. 32 at the impacts of the drift only (the
+// particle's own approach to the wall); the impacts that the collision
+// update's push causes keep e_w but are frictionless, so a particle rubs
+// at most once per step. Continuum: every impact is frictionless, and each
+// wall cell feels the Coulomb traction mu_w p_s A against the slip of its
+// solids (wallFrictionForces): the load is the solids stress the bed puts
+// on the wall, as in the Johnson-Jackson wall condition of two-fluid models.
+enum class WallFriction { Impulse, Approach, Continuum };
+WallFriction wallFrictionFromName(const std::string& name);   // wallFrictionNames(): "impulse" | "approach" | "continuum"
 const std::vector<std::string>& wallFrictionNames();
 
-// The walls the hard-sphere impacts see under `friction`: the same set for
-// Impulse, the set with mu_w = 0 for Continuum.
-WallSet impactWalls(const WallSet& walls, WallFriction friction);
+// The walls the hard-sphere impacts see under `friction`, after the drift
+// (afterCollisionUpdate false) or after the collision update (true): the
+// set itself, or the set with mu_w = 0 where `friction` takes it off.
+WallSet impactWalls(const WallSet& walls, WallFriction friction, bool afterCollisionUpdate);
 
 // Eqs. 31-32 for velocity v and inward unit normal n (pointing into the
 // domain) of a particle touching the wall; returns the post-collision velocity.
