@@ -41,6 +41,10 @@ variants=(
   "viscous_only|correction viscous"
   "no_cap|viscous_cap 0"
   "walls|wall all 0.9 0.2 0.3 wall zlo 0.5 0.5 0"
+  "mass_reference|relative_velocity mass"
+  "approach_walls|wall_friction approach"
+  "continuum_walls|wall_friction continuum"
+  "reachable|wall_fraction reachable"
 )
 for v in "${variants[@]}"; do
   tag=${v%%|*}; opts=${v#*|}

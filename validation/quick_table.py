@@ -36,8 +36,12 @@ def main():
     ap.add_argument("--reference", default=os.path.join(here, "reference", "goldschmidt", "dem.json"))
     ap.add_argument("--eps-max", type=float, default=0.64)
     ap.add_argument("--errors", action="store_true", help="a line of error bars under each run")
+    ap.add_argument("--markdown", action="store_true",
+                    help="one Markdown table row per run, each difference as value +- error (the results READMEs)")
     args = ap.parse_args()
     ref = json.load(open(args.reference))
+    if args.markdown:
+        return markdown(args, ref)
     print(f"{'run':34s} {'hbed':>7s} {'hstd':>7s} {'eps_z':>6s} {'v_z':>6s} {'bubble':>7s} {'epsmax':>6s} "
           f"{'dp':>7s} {'frames':>6s} {'resid':>7s} {'bottom':>6s} {'circ6':>6s} {'circ12':>6s} {'wallc':>6s} "
           f"{'dwall':>5s}")
@@ -68,6 +72,41 @@ def main():
                   f"{_err(by_key['circulation_low']):6.3f} {_err(by_key['circulation_high']):6.3f} "
                   f"{_err(by_key['wall_zone_contrast']):6.3f} "
                   f"{s.get('depth_wall_to_middle', {}).get('error', float('nan')):5.2f}")
+
+
+def markdown(args, ref):
+    """The same columns as a Markdown table, value +- error in each cell."""
+    head = ["run", "bed height", "its std", "eps_s(z) RMS", "v_z RMS", "bubble d", "max eps_s", "dp",
+            "frames > eps_max+0.01", "residual / W", "bottom slab", "circ 6 cm", "circ 12 cm", "wall contrast",
+            "depth wall/middle"]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for path in [args.reference] + args.runs:
+        c = json.load(open(path))
+        by_key = {r["key"]: r for r in compare.check(c, ref, args.eps_max)}
+        s = c["scalars"]
+
+        def diff(key, rel=False):
+            r = by_key[key]
+            v, e = r["difference"], r.get("error", float("nan"))
+            if rel:
+                return f"{100 * v:+.1f} ± {100 * e:.1f}%"
+            return f"{v:.3f} ± {e:.3f}"
+
+        def own(key):
+            r = by_key[key]["candidate"]
+            return f"{r['value']:+.3f} ± {_err(by_key[key]):.3f}" if r else "n/a"
+
+        dwall = s.get("depth_wall_to_middle", {})
+        cells = [os.path.basename(path).replace(".json", ""), diff("bed_height_mean", True),
+                 diff("bed_height_std", True), diff("eps_s_z"), diff("vz_profiles"),
+                 diff("bubble_diameter_mean", True), f"{s['eps_s_max']['value']:.3f}",
+                 diff("pressure_drop_mean", True), f"{s['frames_above_eps_max_tol']['value']:.0f} of {c['frames']}",
+                 f"{s.get('momentum_balance_residual', {}).get('value', float('nan')):+.3f}",
+                 f"{c['profiles']['eps_s_z']['value'][0]:.3f}", own("circulation_low"), own("circulation_high"),
+                 own("wall_zone_contrast"),
+                 f"{dwall['value']:.2f} ± {dwall.get('error', float('nan')):.2f}" if dwall else "n/a"]
+        print("| " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

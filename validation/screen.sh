@@ -9,7 +9,9 @@
 #   validation/screen.sh OUT END NAME "KEYWORDS" [NAME "KEYWORDS" ...]
 #     OUT       folder for the runs (OUT/NAME/run) and metrics (OUT/NAME.json)
 #     END       simulated end time [s] (5 for screening, 20 for the full window)
-#     NAME      a label, KEYWORDS the fix cpm keywords added ('' for none)
+#     NAME      a label, KEYWORDS the fix cpm keywords added ('' for none);
+#               what follows ';;' in KEYWORDS is appended to the case's
+#               CFD/constant/couplingProperties (e.g. 'pressureGradientAtParticles face;')
 #   CFDCPM_SCREEN_JOBS  runs at a time (default 2)
 #   CFDCPM_SCREEN_FROM  the window start [s] (default 2)
 #
@@ -27,20 +29,22 @@ export CFDCPM_CASES_COMMON=$root/cases/common CFDCPM_SCRIPTS=$root/scripts
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 one() {   # NAME KEYWORDS
-  local name=$1 keywords=$2 case_dir="$out/$1/case"
+  local name=$1 keywords=${2%%;;*} coupling="" case_dir="$out/$1/case"
+  case "$2" in *";;"*) coupling=${2#*;;} ;; esac
   rm -rf "$case_dir"
   mkdir -p "$out/$name"
   cp -r "$root/cases/goldschmidt" "$case_dir"
   local script="$case_dir/DEM/in.liggghts_cpm"
   grep -q 'vtk 2500 post/cpm_cells$' "$script" || { echo "screen: $script has no fix cpm line to extend" >&2; return 1; }
   [ -z "$keywords" ] || sed -i "s|vtk 2500 post/cpm_cells\$|vtk 2500 post/cpm_cells $keywords|" "$script"
-  echo "screen: $name: fix cpm ... $keywords" >&2
+  [ -z "$coupling" ] || echo "$coupling" >> "$case_dir/CFD/constant/couplingProperties"
+  echo "screen: $name: fix cpm ... $keywords${coupling:+; couplingProperties: $coupling}" >&2
   bash "$root/validation/run-part.sh" "$out/$name/run" "$case_dir" cpmfoam cpm --stress ss --end "$end" \
     > "$out/$name/run-part.log" 2>&1 || { echo "screen: $name failed (see $out/$name/run-part.log)" >&2; return 1; }
   /usr/bin/python3 "$root/validation/validate.py" metrics --case goldschmidt --part cpm-ss --run "$out/$name/run" \
     -o "$out/$name.json" --window "$from" "$end" > "$out/$name/metrics.log" 2>&1 ||
     { echo "screen: $name: metrics failed (see $out/$name/metrics.log)" >&2; return 1; }
-  echo "$keywords" > "$out/$name.keywords"
+  echo "$2" > "$out/$name.keywords"
   echo "screen: $name done" >&2
 }
 export -f one
