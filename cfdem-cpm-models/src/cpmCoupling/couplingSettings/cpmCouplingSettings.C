@@ -30,7 +30,7 @@ const wordList ownKeys
 {
     "modelType", "particleMode", "dragModel", "explicitForces", "voidFractionModel", "dataExchangeModel",
     "minVoidfraction", "couplingInterval", "pressureDropPatches", "extrapolatedPressurePatches",
-    "pressureGradientAtParticles", "logInterval", "keepRestarts"
+    "pressureGradientAtParticles", "solidsFractionAtWalls", "logInterval", "keepRestarts"
 };
 
 // CFDEM's selections whose values name what cpmFoam does anyway: value -> what it means here

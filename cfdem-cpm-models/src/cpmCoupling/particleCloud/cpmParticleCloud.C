@@ -12,6 +12,7 @@
 #include "fvc.H"
 #include "cpm/grid.hpp"
 #include "cpm/mapping.hpp"
+#include "cpm/walls.hpp"
 
 namespace
 {
@@ -36,6 +37,7 @@ Foam::cpmParticleCloud::cpmParticleCloud
     viscousForce_(cpmCouplingSettings::hasExplicitForce(settings_, "viscForce")),
     minVoidfraction_(settings_.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
     logInterval_(settings_.lookupOrDefault<label>("logInterval", 10)),
+    reachableWallFraction_(false),
     grid_(mesh),
     halo_(grid_),
     drag_(dragModel::New(settings_)),
@@ -70,6 +72,15 @@ Foam::cpmParticleCloud::cpmParticleCloud
         else if (where != "cell")
             FatalIOErrorInFunction(couplingDict)
                 << "pressureGradientAtParticles " << where << " is not valid: use cell or face"
+                << exit(FatalIOError);
+        // docs/cpmFoam.md "Choices": the gas' eps_s in wall cells, the
+        // folded mapping or that over the cells' reachable fraction (the
+        // solids stress's wall_fraction reachable of fix cpm, docs/model.md section 4)
+        const word walls(settings_.lookupOrDefault<word>("solidsFractionAtWalls", "fold"));
+        if (walls == "reachable") reachableWallFraction_ = true;
+        else if (walls != "fold")
+            FatalIOErrorInFunction(couplingDict)
+                << "solidsFractionAtWalls " << walls << " is not valid: use fold or reachable"
                 << exit(FatalIOError);
     }
     const word type(settings_.get<word>("modelType"));
@@ -384,6 +395,7 @@ void Foam::cpmParticleCloud::mapToGrid
         }
     }
     outsideMesh_ = returnReduce(outside, sumOp<label>());
+    if (reachableWallFraction_ && wallFractionFactor_.empty()) reachableWallFactors(atoms);
 
     cellSums_.assign(kMapped*halo_.windowCells(), 0.0);
     voidFraction_->map
@@ -398,7 +410,8 @@ void Foam::cpmParticleCloud::mapToGrid
     forAll(eps, celli)
     {
         const double* s = &ownerSums_[kMapped*celli];
-        eps[celli] = max(1.0 - s[0]/Vcell, minVoidfraction_);    // eq. 18, [choice] floor
+        const double volume = wallFractionFactor_.empty() ? s[0] : s[0]*wallFractionFactor_[celli];
+        eps[celli] = max(1.0 - volume/Vcell, minVoidfraction_);  // eq. 18, [choice] floor
         Ksl[celli] = s[1]/(Vcell*rho);                           // K_c / rho_f [1/s]
         for (direction d = 0; d < 3; ++d)
         {
@@ -410,6 +423,27 @@ void Foam::cpmParticleCloud::mapToGrid
     Us.correctBoundaryConditions();
     Ksl.correctBoundaryConditions();
     KslUs.correctBoundaryConditions();
+}
+
+
+void Foam::cpmParticleCloud::reachableWallFactors(const localParticles& atoms)
+{
+    // r: the number mean radius of all particles, as fix cpm's wallReach
+    double sums[2] = {0.0, double(atoms.size())};
+    for (std::size_t i = 0; i < atoms.size(); ++i) sums[0] += atoms.radius[i];
+    reduce(sums[0], sumOp<double>());
+    reduce(sums[1], sumOp<double>());
+    if (!(sums[1] > 0)) return;   // no particles yet: the next mapping tries again
+    const double reach = sums[0]/sums[1];
+    const cpm::Grid& whole = grid_.grid();
+    std::vector<double> ones(whole.numCells(), 1.0), factor(whole.numCells());
+    cpm::reachableFraction(whole, cpm::WallSet{}, reach, ones.data(), factor.data());   // every bound a particle wall
+    const labelList& global = grid_.globalIndex();
+    wallFractionFactor_.resize(global.size());
+    forAll(global, celli) wallFractionFactor_[celli] = factor[global[celli]];
+    Info<< "cpmParticleCloud: solidsFractionAtWalls reachable: the gas sees eps_s over the reachable fraction"
+        << " of wall cells (mean radius " << reach << " m; a wall cell of the smallest spacing x "
+        << 1.0/(1.0 - reach/whole.minSpacing()) << ")" << endl;
 }
 
 

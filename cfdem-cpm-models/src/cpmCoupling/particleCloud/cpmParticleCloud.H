@@ -66,6 +66,11 @@ private:
     std::vector<double> perParticle_;   // 8 per atom: V, K, K u, V u
     std::vector<double> cellSums_;      // 8 per window cell
     std::vector<double> ownerSums_;     // 8 per local cell: the totals
+    // solidsFractionAtWalls reachable (docs/cpmFoam.md): per local cell the
+    // factor 1/prod_a (1 - r/h_a) of the gas' eps_s (1 in the bulk); empty
+    // for fold, or until the first mapping knows the mean radius r
+    bool reachableWallFraction_;
+    std::vector<double> wallFractionFactor_;
 
     // bookkeeping for the log
     double initialParticles_, lostParticles_;
@@ -93,6 +98,8 @@ private:
     (
         volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
     );
+    //- wallFractionFactor_ from the particles' mean radius (collective)
+    void reachableWallFactors(const localParticles& atoms);
 
 public:
     cpmParticleCloud(const fvMesh& mesh, const dictionary& couplingDict, scalar rho, scalar nu);
