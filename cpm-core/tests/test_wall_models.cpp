@@ -90,14 +90,17 @@ TEST(RelativeReference, MassWeightedIsTheMappedMomentumOverTheMappedMass) {
 }
 
 TEST(RelativeReference, AParticleMovingWithTheDenseRoofIsNotKickedIntoTheBubble) {
-  // The dense cell is above (z hi), the bubble cell below: the roof
-  // particle at rest has du_rel = +0.5 m/s (towards the roof, up grad eps_s)
-  // against the geometric mean, and about +0.01 against the mass-weighted one.
+  // Lead 4 of issue 22: a bubble (cell 0, nearly empty, its few particles
+  // raining down at 1 m/s) under its dense roof (cell 1, rising at
+  // 0.12 m/s), a roof particle on the face between them rising at 0.1 m/s.
+  // Against the geometric mean (-0.44 m/s) it seems to approach the denser
+  // roof and is kicked down into the bubble; against the mass-weighted
+  // mean (0.109 m/s) it moves with the roof, away from it, and is left alone.
   const Grid g({0, 0, 0}, {0.01, 0.01, 0.02}, {1, 1, 2});
   CellFields cells(g.numCells());
   cells.epsS = {0.006, 0.6};
   cells.bulkDensity = {0.01, 1.0};
-  cells.solidsVelocity = {0, 0, -1.0, 0, 0, 0};
+  cells.solidsVelocity = {0, 0, -1.0, 0, 0, 0.12};
   FaceVectorField gradP, gradEps;
   gradP.resize(g);
   gradEps.resize(g);
@@ -109,20 +112,17 @@ TEST(RelativeReference, AParticleMovingWithTheDenseRoofIsNotKickedIntoTheBubble)
   const double volume = sphereVolume(1.25e-3), mass = 2526.0 * volume;
   CollisionOptions options;
   options.viscousPart = false;
-  Vec3 kick[2];
+  ParticleCollision result[2];
   for (int k = 0; k < 2; ++k) {
-    const RelativeReference ref = k == 0 ? RelativeReference::Geometric : RelativeReference::MassWeighted;
-    options.relativeReference = ref;
+    options.relativeReference = k == 0 ? RelativeReference::Geometric : RelativeReference::MassWeighted;
     CollisionFieldStorage packed;
-    packed.pack(g, cells, gradP, gradEps, ref);
-    const Vec3 u(0, 0, 0.02);   // moving up with the roof, a little
-    kick[k] = collisionUpdate(g, s, packed.view(), u, mass, volume, 2e-4, options).pressureChange;
+    packed.pack(g, cells, gradP, gradEps, options.relativeReference);
+    result[k] = collisionUpdate(g, s, packed.view(), Vec3(0, 0, 0.1), mass, volume, 2e-4, options);
   }
-  // the limit -(1+e)|u_i| du_rel/|du_rel| is the same direction for both;
-  // what differs is how much of du_rel's z the particle keeps against each
-  EXPECT_LT(kick[0][2], 0.0);
-  EXPECT_LT(kick[1][2], 0.0);
-  EXPECT_NEAR(kick[0][2], kick[1][2], 1e-12);   // both limited to (1+e)|u| here
+  EXPECT_FALSE(result[0].wrongDirection);
+  EXPECT_LT(result[0].pressureChange[2], -0.01);   // kicked down, into the bubble
+  EXPECT_TRUE(result[1].wrongDirection);
+  EXPECT_EQ(result[1].pressureChange, Vec3::Zero());
 }
 
 TEST(WallFriction, NamesAndImpactWalls) {

@@ -44,4 +44,7 @@ expect drag_treat_explicit "GidaspowDragProps: treatForceExplicit true: cpmFoam 
   "edit=$props:\$a GidaspowDragProps { treatForceExplicit true; }"
 expect props_unknown_key "gradPForceProps: unknown keyword fluidDensity" -- \
   "edit=$props:s/^dragModel .*/forceModels (GidaspowDrag gradPForce); gradPForceProps { treatForceExplicit true; fluidDensity 1.2; }/"
+# issue 22: cpmFoam's own choice keywords name the valid values
+expect walls_fraction_value "solidsFractionAtWalls cut is not valid: use fold or reachable" -- \
+  "edit=$props:\$a solidsFractionAtWalls cut;"
 exit $failed
