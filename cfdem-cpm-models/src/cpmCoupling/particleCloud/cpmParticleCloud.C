@@ -64,24 +64,24 @@ Foam::cpmParticleCloud::cpmParticleCloud
     simStart_(mesh.time().value())
 {
     {
+        // a keyword with two values: true for the second, a stop naming both for any other
+        const auto second = [&](const word& key, const word& first, const word& other)
+        {
+            const word value(settings_.lookupOrDefault<word>(key, first));
+            if (value != first && value != other)
+                FatalIOErrorInFunction(couplingDict)
+                    << key << " " << value << " is not valid: use " << first << " or " << other
+                    << exit(FatalIOError);
+            return value == other;
+        };
         // docs/cpmFoam.md "Choices": grad p at the particles from the cell
         // values (Gauss, interpolated trilinearly) or from the face
         // differences of p, interpolated as fix cpm interpolates grad p_s
-        const word where(settings_.lookupOrDefault<word>("pressureGradientAtParticles", "cell"));
-        if (where == "face") facePressureGradient_ = true;
-        else if (where != "cell")
-            FatalIOErrorInFunction(couplingDict)
-                << "pressureGradientAtParticles " << where << " is not valid: use cell or face"
-                << exit(FatalIOError);
-        // docs/cpmFoam.md "Choices": the gas' eps_s in wall cells, the
-        // folded mapping or that over the cells' reachable fraction (the
-        // solids stress's wall_fraction reachable of fix cpm, docs/model.md section 4)
-        const word walls(settings_.lookupOrDefault<word>("solidsFractionAtWalls", "fold"));
-        if (walls == "reachable") reachableWallFraction_ = true;
-        else if (walls != "fold")
-            FatalIOErrorInFunction(couplingDict)
-                << "solidsFractionAtWalls " << walls << " is not valid: use fold or reachable"
-                << exit(FatalIOError);
+        facePressureGradient_ = second("pressureGradientAtParticles", "cell", "face");
+        // the gas' eps_s in wall cells, the folded mapping or that over the
+        // cells' reachable fraction (the solids stress's wall_fraction
+        // reachable of fix cpm, docs/model.md section 4)
+        reachableWallFraction_ = second("solidsFractionAtWalls", "fold", "reachable");
     }
     const word type(settings_.get<word>("modelType"));
     if (type == "A") modelType_ = ModelType::A;
