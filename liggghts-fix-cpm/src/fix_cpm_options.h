@@ -56,7 +56,7 @@ struct FixCpmOptions {
   bool statisticsFromFullStep = false;  // statistics_velocity full (u' = v(t+dt)) | half (v(t+dt/2))
   std::string correction = "both";      // parts of section 7 applied: both | pressure | viscous | none
   std::string relativeVelocity = "geometric";   // du_rel against: geometric | mass (section 7a)
-  std::string wallFriction = "impulse";  // impulse (eq. 32) | continuum (mu_w p_s A traction), section 9
+  std::string wallFriction = "impulse";  // impulse (eq. 32) | approach (eq. 32 once per step) | continuum (mu_w p_s A traction), section 9
   std::string wallFraction = "fold";     // fold | reachable: the eps_s the stress sees in wall cells, section 4
 
   std::array<WallOptions, NUM_WALL_FACES> walls{};
