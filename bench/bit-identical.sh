@@ -45,6 +45,7 @@ variants=(
   "approach_walls|wall_friction approach"
   "continuum_walls|wall_friction continuum"
   "reachable|wall_fraction reachable"
+  "implicit_packing|packing implicit"
 )
 for v in "${variants[@]}"; do
   tag=${v%%|*}; opts=${v#*|}

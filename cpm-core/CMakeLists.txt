@@ -12,6 +12,7 @@ add_library(cpm_core STATIC
   src/walls.cpp
   src/integrator.cpp
   src/stepper.cpp
+  src/packing.cpp
   src/names.cpp
   src/halo.cpp)
 add_library(cpm::core ALIAS cpm_core)

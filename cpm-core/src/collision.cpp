@@ -24,6 +24,15 @@ const std::vector<std::string>& relativeReferenceNames() {
   return names;
 }
 
+const std::vector<std::string>& packingCorrectionNames() {
+  static const std::vector<std::string> names = {"explicit", "implicit"};
+  return names;
+}
+
+PackingCorrection packingCorrectionFromName(const std::string& name) {
+  return static_cast<PackingCorrection>(detail::nameIndex("packing correction", name, packingCorrectionNames()));
+}
+
 RelativeReference relativeReferenceFromName(const std::string& name) {
   return static_cast<RelativeReference>(detail::nameIndex("relative velocity reference", name, relativeReferenceNames()));
 }
@@ -276,22 +285,26 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
       gradP[a] = pair[0];
       gradEps[a] = pair[1];
     }
-    const double epsAtParticle = std::max(atParticle[0], 1e-12);
-    const double density = mass / volume;
-    const Vec3 duI = -dt * gradP / (density * epsAtParticle);   // eq. 26
-    // du_rel, section 7a, against sum_c w_ic U_s,c or (MassWeighted) the
-    // mapped momentum over the mapped mass at the particle (its own mass is
-    // in the latter, so it is positive wherever there is a particle)
-    Vec3 reference(atParticle[1], atParticle[2], atParticle[3]);
-    if (options.relativeReference == RelativeReference::MassWeighted)
-      reference = atParticle[7] > 0.0 ? Vec3(reference / atParticle[7]) : Vec3::Zero();
-    const Vec3 relative = velocity - reference;
-    const LimitedCorrection limited =
-        limitPressureCorrection(duI, velocity, relative, gradEps, options.restitution, options.limiter,
-                                options.minMod);
-    out.pressureChange = limited.velocityChange;
-    out.limited = limited.limited;
-    out.wrongDirection = limited.wrongDirection;
+    if (options.packing == PackingCorrection::Implicit) {   // section 7c: the solve's velocity, as it is
+      out.pressureChange = gradP;
+    } else {
+      const double epsAtParticle = std::max(atParticle[0], 1e-12);
+      const double density = mass / volume;
+      const Vec3 duI = -dt * gradP / (density * epsAtParticle);   // eq. 26
+      // du_rel, section 7a, against sum_c w_ic U_s,c or (MassWeighted) the
+      // mapped momentum over the mapped mass at the particle (its own mass is
+      // in the latter, so it is positive wherever there is a particle)
+      Vec3 reference(atParticle[1], atParticle[2], atParticle[3]);
+      if (options.relativeReference == RelativeReference::MassWeighted)
+        reference = atParticle[7] > 0.0 ? Vec3(reference / atParticle[7]) : Vec3::Zero();
+      const Vec3 relative = velocity - reference;
+      const LimitedCorrection limited =
+          limitPressureCorrection(duI, velocity, relative, gradEps, options.restitution, options.limiter,
+                                  options.minMod);
+      out.pressureChange = limited.velocityChange;
+      out.limited = limited.limited;
+      out.wrongDirection = limited.wrongDirection;
+    }
   }
   if (options.viscousPart)   // eqs. 29-30: du_II = dt F_i / m_i, F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell)
     out.viscousChange = dt * volume / mass * Vec3(atParticle[4], atParticle[5], atParticle[6]);

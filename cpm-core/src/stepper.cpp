@@ -22,6 +22,12 @@ Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t pa
   }
   pressureGradient_.resize(grid_);
   epsGradient_.resize(grid_);
+  if (options_.collision.packing == PackingCorrection::Implicit) {
+    implicitPacking_ = std::make_unique<ImplicitPacking>(grid_, options_.implicitPacking);
+    stressDerivative_.assign(grid_.numCells(), 0.0);
+    particleDensity_.assign(grid_.numCells(), 0.0);
+    packingVelocity_.resize(grid_);
+  }
   reserve(particleCapacity);
 }
 
@@ -43,7 +49,8 @@ std::size_t Stepper::cellBufferBytes() const {
                             &cells_.pressure, &cells_.strainRate, &cells_.viscousCoefficient, &cells_.viscousStress,
                             &cells_.viscousForce})
     bytes += bytesOf(*field);
-  bytes += bytesOf(packingFraction_);
+  bytes += bytesOf(packingFraction_) + bytesOf(stressDerivative_) + bytesOf(particleDensity_);
+  if (implicitPacking_) bytes += 9 * bytesOf(particleDensity_);   // the solver's 6 cell and 3 face arrays
   for (int a = 0; a < 3; ++a)
     bytes += bytesOf(pressureGradient_.component[a]) + bytesOf(epsGradient_.component[a]) +
              bytesOf(collisionFields_.face[a]);
@@ -105,7 +112,16 @@ void Stepper::finalise() {
   if (options_.wallFriction == WallFriction::Continuum)   // section 9: the walls' Coulomb traction
     wallFrictionBounded_ = wallFrictionForces(grid_, options_.walls, cells_.pressure.data(), cells_.bulkDensity.data(),
                                               cells_.solidsVelocity.data(), options_.dt, cells_.viscousForce.data());
-  collisionFields_.pack(grid_, cells_, pressureGradient_, epsGradient_, options_.collision.relativeReference);
+  const FaceVectorField* pushField = &pressureGradient_;
+  if (implicitPacking_) {   // section 7c: the implicit solve's velocity in place of grad p_s
+    stressDerivative(*stress_, packing, cells_.theta.data(), grid_.numCells(), stressDerivative_.data());
+    for (std::size_t c = 0; c < grid_.numCells(); ++c)
+      particleDensity_[c] = cells_.epsS[c] > 0.0 ? cells_.bulkDensity[c] / cells_.epsS[c] : 0.0;
+    packingReport_ = implicitPacking_->solve(packing, stressDerivative_.data(), particleDensity_.data(),
+                                             cells_.solidsVelocity.data(), options_.dt, packingVelocity_);
+    pushField = &packingVelocity_;
+  }
+  collisionFields_.pack(grid_, cells_, *pushField, epsGradient_, options_.collision.relativeReference);
 }
 
 void Stepper::finishVerlet(const ParticleArrays& p, const ParticleForcing& forcing) {
@@ -135,6 +151,8 @@ StepReport Stepper::endStep(const ParticleArrays& p) {
   report.viscousCappedCells = viscousCapped_;
   report.viscousLimitedFaces = viscousLimitedFaces_;
   report.wallFrictionBounded = wallFrictionBounded_;
+  report.packingIterations = packingReport_.iterations;
+  report.packingResidual = packingReport_.relativeResidual;
   return report;
 }
 

@@ -9,6 +9,7 @@ add_executable(cpm_core_tests
   test_drag.cpp
   test_walls.cpp
   test_wall_models.cpp
+  test_packing.cpp
   test_integrator.cpp
   test_stepper.cpp
   test_stepper_physics.cpp

@@ -208,6 +208,11 @@ void FixCPM::init()
   checkNoOtherIntegrator();
   checkParticlesFitCells();
   if (options_.coupled) checkCouplingProperties();
+  // section 7c: one linear system over the whole grid; the rank windows
+  // (docs/parallel.md) have no global solve
+  if (options_.packing == "implicit" && comm->nprocs > 1)
+    error->all(FLERR, ("fix cpm: packing implicit solves one linear system over the whole grid and runs on 1 rank "
+                       "only (this run has " + std::to_string(comm->nprocs) + "); use packing explicit in parallel").c_str());
   buildStepper();
 }
 

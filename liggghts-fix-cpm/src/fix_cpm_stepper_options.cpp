@@ -28,6 +28,7 @@ cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const Pa
   s.collision.viscousLimit = o.viscousStickLimit ? cpm::ViscousLimit::Stick : cpm::ViscousLimit::None;
   s.collision.wallStress = o.viscousWallAdjacent ? cpm::WallFaceStress::AdjacentCell : cpm::WallFaceStress::Zero;
   s.collision.relativeReference = cpm::relativeReferenceFromName(o.relativeVelocity);
+  s.collision.packing = cpm::packingCorrectionFromName(o.packing);   // section 7c
   s.wallFriction = cpm::wallFrictionFromName(o.wallFriction);   // section 9
   s.wallPacking = o.wallFraction == "reachable" ? cpm::WallPacking::Reachable : cpm::WallPacking::Fold;   // section 4
   s.wallReach = 0.5 * particles.meanDiameter;

@@ -67,6 +67,15 @@ enum class RelativeReference { Geometric, MassWeighted };
 RelativeReference relativeReferenceFromName(const std::string& name);   // "geometric" | "mass"
 const std::vector<std::string>& relativeReferenceNames();
 
+// Section 7a [choice]: Explicit (default): eqs. 26-27 per particle, the
+// MinMod against its relative velocity. Implicit (beyond the paper, issue
+// 22 lead 7, packing.hpp): every particle gets the face-staggered velocity
+// of the implicit packing solve, which the stepper then packs in place of
+// grad p_s (docs/model.md section 7c).
+enum class PackingCorrection { Explicit, Implicit };
+PackingCorrection packingCorrectionFromName(const std::string& name);   // "explicit" | "implicit"
+const std::vector<std::string>& packingCorrectionNames();
+
 struct CollisionOptions {
   double restitution = 0.97;                 // e, particle-particle (Table 3)
   LimiterVariant limiter = LimiterVariant::Absolute;
@@ -76,6 +85,7 @@ struct CollisionOptions {
   WallFaceStress wallStress = WallFaceStress::AdjacentCell;
   ViscousLimit viscousLimit = ViscousLimit::None;
   RelativeReference relativeReference = RelativeReference::Geometric;
+  PackingCorrection packing = PackingCorrection::Explicit;
   bool pressurePart = true;                  // apply du_I' (section 7a)
   bool viscousPart = true;                   // apply du_II (section 7b)
   // [choice] stability cap of the explicit viscous update (section 7b), the
@@ -157,6 +167,7 @@ std::size_t viscousCellForces(const Grid& grid, const double* viscousStress, con
 //                       interpolated ratio is the mass-weighted mean. 8 doubles per
 //                       cell interpolate as 4 SSE2 pairs
 //  face[a][2f, 2f+1]  = d p_s / d x_a, d eps_s / d x_a on face f of axis a
+//                       (PackingCorrection::Implicit: the correction velocity, then 0)
 constexpr int kCollisionCellStride = 8;
 constexpr int kCollisionFaceStride = 2;
 struct CollisionFields {

@@ -7,6 +7,7 @@
 #include "cpm/grid.hpp"
 #include "cpm/integrator.hpp"
 #include "cpm/mapping.hpp"
+#include "cpm/packing.hpp"
 #include "cpm/stepper.hpp"
 #include "cpm/stress.hpp"
 #include "cpm/views.hpp"

@@ -27,6 +27,7 @@
 #include "cpm/collision.hpp"
 #include "cpm/grid.hpp"
 #include "cpm/integrator.hpp"
+#include "cpm/packing.hpp"
 #include "cpm/stress.hpp"
 #include "cpm/walls.hpp"
 
@@ -67,6 +68,7 @@ struct StepperOptions {
   WallFriction wallFriction = WallFriction::Impulse;   // section 9
   WallPacking wallPacking = WallPacking::Fold;         // section 4
   double wallReach = 1.25e-3;       // r of WallPacking::Reachable [m] (Table 3's radius)
+  ImplicitPackingOptions implicitPacking;   // collision.packing == Implicit (section 7c)
 };
 
 struct StepReport {
@@ -76,6 +78,8 @@ struct StepReport {
   std::size_t viscousCappedCells = 0;   // cells whose viscous coefficient hit the stability cap
   std::size_t viscousLimitedFaces = 0;  // face components whose exchange ViscousLimit::Stick cut
   std::size_t wallFrictionBounded = 0;  // wall cells whose continuum friction was bounded by their slip
+  int packingIterations = 0;            // PackingCorrection::Implicit: CG iterations of the solve
+  double packingResidual = 0.0;         // and its final relative residual
 };
 
 class Stepper {
@@ -133,6 +137,9 @@ class Stepper {
   std::size_t viscousCappedCells() const { return viscousCapped_; }
   std::size_t viscousLimitedFaces() const { return viscousLimitedFaces_; }
   std::size_t wallFrictionBounded() const { return wallFrictionBounded_; }
+  const ImplicitPackingReport& implicitPackingReport() const { return packingReport_; }
+  // PackingCorrection::Implicit: the face correction velocity of the last finalise().
+  const FaceVectorField& packingVelocity() const { return packingVelocity_; }
   const FaceVectorField& pressureGradient() const { return pressureGradient_; }
   const FaceVectorField& epsGradient() const { return epsGradient_; }
 
@@ -162,6 +169,11 @@ class Stepper {
   WallSet driftWalls_, updateWalls_;        // options_.walls as the impacts after the drift and after
                                             // the collision update see them (impactWalls())
   std::vector<double> packingFraction_;     // WallPacking::Reachable: eps_s over the reachable fraction
+  // PackingCorrection::Implicit (section 7c): the solver, p_s' and rho_p per cell, the face velocity
+  std::unique_ptr<ImplicitPacking> implicitPacking_;
+  std::vector<double> stressDerivative_, particleDensity_;
+  FaceVectorField packingVelocity_;
+  ImplicitPackingReport packingReport_;
   // Per particle only the home cell is stored: the stencils and volumes are
   // recomputed where they are used (cheaper than writing and re-reading
   // ~100 bytes per particle; the same function of the same position).
