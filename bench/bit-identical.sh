@@ -46,6 +46,7 @@ variants=(
   "continuum_walls|wall_friction continuum"
   "reachable|wall_fraction reachable"
   "implicit_packing|packing implicit"
+  "wall_gradient|wall_gradient moment"
 )
 for v in "${variants[@]}"; do
   tag=${v%%|*}; opts=${v#*|}

@@ -15,11 +15,11 @@ Stepper::Stepper(const Grid& grid, const StepperOptions& options, std::size_t pa
   if (!(options.dt > 0.0)) throw std::invalid_argument("cpm::Stepper: dt must be positive");
   driftWalls_ = impactWalls(options_.walls, options_.wallFriction, false);
   updateWalls_ = impactWalls(options_.walls, options_.wallFriction, true);
-  if (options_.wallPacking == WallPacking::Reachable) {
+  if (options_.wallPacking == WallPacking::Reachable || options_.wallGradient == WallGradient::CentreOfMass) {
     if (!(options_.wallReach >= 0.0) || !(options_.wallReach < 0.5 * grid_.minSpacing()))
       throw std::invalid_argument("cpm::Stepper: the wall reach (particle radius) must be in [0, h/2)");
-    packingFraction_.assign(grid_.numCells(), 0.0);
   }
+  if (options_.wallPacking == WallPacking::Reachable) packingFraction_.assign(grid_.numCells(), 0.0);
   pressureGradient_.resize(grid_);
   epsGradient_.resize(grid_);
   if (options_.collision.packing == PackingCorrection::Implicit) {
@@ -103,6 +103,13 @@ void Stepper::finalise() {
   viscousCapped_ = capViscousStress(grid_, options_.dt, options_.collision.maxViscousDiffusionNumber, cells_, &counted_);
   faceGradient(grid_, cells_.pressure.data(), pressureGradient_);                 // section 7a
   faceGradient(grid_, packing, epsGradient_);
+  if (options_.wallGradient == WallGradient::CentreOfMass) {   // section 7a: the wall layer's own gradient
+    double* eps[3] = {epsGradient_.component[0].data(), epsGradient_.component[1].data(), epsGradient_.component[2].data()};
+    double* p[3] = {pressureGradient_.component[0].data(), pressureGradient_.component[1].data(),
+                    pressureGradient_.component[2].data()};
+    wallLayerGradients(grid_, options_.walls, options_.wallReach, *stress_, packing, cells_.centreOfMass.data(),
+                       cells_.count.data(), cells_.theta.data(), options_.statistics.minParticlesForGradient, eps, p);
+  }
   const StickLimit stick{cells_.solidsVelocity.data(), cells_.bulkDensity.data(), options_.dt};
   viscousLimitedFaces_ = viscousCellForces(
       grid_, cells_.viscousStress.data(), cells_.epsS.data(), options_.collision.wallStress,

@@ -127,4 +127,52 @@ std::size_t applyWalls(const Grid& grid, const WallSet& walls, const ParticleArr
   return collisions;
 }
 
+const std::vector<std::string>& wallGradientNames() {
+  static const std::vector<std::string> names = {"zero", "moment"};
+  return names;
+}
+
+WallGradient wallGradientFromName(const std::string& name) {
+  return static_cast<WallGradient>(detail::nameIndex("wall gradient", name, wallGradientNames()));
+}
+
+void wallLayerGradients(const Grid& grid, const WallSet& walls, double reach, const StressModel& model,
+                        const double* epsS, const double* centreOfMass, const double* count, const double* theta,
+                        int minCount, double* const epsGradient[3], double* const pressureGradient[3]) {
+  const int n[3] = {grid.cells(0), grid.cells(1), grid.cells(2)};
+  for (int a = 0; a < 3; ++a) {
+    if (n[a] < 2) continue;
+    const double h = grid.spacing(a), span = h - reach;
+    if (!(span > 0.0)) continue;
+    for (int side = 0; side < 2; ++side) {
+      if (!walls[2 * a + side].enabled) continue;
+      const int layer = side == 0 ? 0 : n[a] - 1;
+      // the middle of the span that centres can reach: reach + span/2 from the wall
+      const double toMiddle = 0.5 * (h + reach) * (side == 0 ? 1.0 : -1.0);
+      const int b = (a + 1) % 3, d = (a + 2) % 3;
+      for (int jb = 0; jb < n[b]; ++jb)
+        for (int jd = 0; jd < n[d]; ++jd) {
+          int ijk[3];
+          ijk[a] = layer;
+          ijk[b] = jb;
+          ijk[d] = jd;
+          const std::size_t c = grid.index(ijk[0], ijk[1], ijk[2]);
+          int fijk[3] = {ijk[0], ijk[1], ijk[2]};
+          fijk[a] += side;   // the high wall is the high face of the last layer
+          const std::size_t f = grid.faceIndex(a, fijk[0], fijk[1], fijk[2]);
+          epsGradient[a][f] = 0.0;
+          pressureGradient[a][f] = 0.0;
+          if (count[c] < minCount || !(epsS[c] > 0.0)) continue;
+          const double wall = grid.cellCentreCoordinate(a, layer) + (side == 0 ? -0.5 : 0.5) * h;
+          const double offset = std::clamp(centreOfMass[3 * c + a] - (wall + toMiddle), -span / 6.0, span / 6.0);
+          const double gradient = 12.0 * epsS[c] * offset / (span * span);
+          const double lo = std::max(epsS[c] - 0.5 * span * gradient, 0.0);
+          const double hi = std::max(epsS[c] + 0.5 * span * gradient, 0.0);
+          epsGradient[a][f] = gradient;
+          pressureGradient[a][f] = (model.pressure(hi, theta[c]) - model.pressure(lo, theta[c])) / span;
+        }
+    }
+  }
+}
+
 }  // namespace cpm

@@ -244,5 +244,104 @@ TEST(WallFriction, StepperAppliesTheTractionThroughTheViscousCellForce) {
   EXPECT_NEAR(rubbing[0] - frictionless[0], expected, 1e-6 * expected);
 }
 
+// WallGradient::CentreOfMass (docs/model.md section 7a): the face
+// gradients on the floor and the ceiling of a 1 x 1 x 4 column of 10 mm
+// cells, its bottom and top cells filled with centres whose density is
+// linear in z with slope beta over the reachable span (beta = 0: uniform).
+struct WallLayer {
+  Grid grid{{0, 0, 0}, {0.01, 0.01, 0.04}, {1, 1, 4}};
+  CellFields cells{4};
+  std::vector<double> epsGradient[3], pressureGradient[3];
+  explicit WallLayer(double beta, int perCell = 200000) {
+    const double r = 0.5 * test::kDiameter, h = 0.01, span = h - r;
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    test::Particles p;
+    for (int i = 0; i < perCell; ++i) {
+      // rejection sampling of 1 + beta (s - 1/2) on s in [0, 1] (s = 0 at the wall)
+      double s;
+      do s = u(rng); while (u(rng) * (1.0 + std::abs(beta) / 2.0) > 1.0 + beta * (s - 0.5));
+      const double x = r + u(rng) * (h - 2 * r), y = r + u(rng) * (h - 2 * r);
+      p.add(Vec3(x, y, r + s * span), Vec3::Zero());             // floor layer, s from the floor
+      p.add(Vec3(x, y, 0.04 - r - s * span), Vec3::Zero());      // ceiling layer, s from the ceiling
+    }
+    std::vector<double> sums(kCellSumStride * grid.numCells());
+    accumulateCellSums(grid, p.view(), sums.data(), nullptr);
+    finaliseCellStatistics(grid, sums.data(), StatisticsOptions{}, cells);
+    double* eps[3];
+    double* pres[3];
+    for (int a = 0; a < 3; ++a) {
+      epsGradient[a].assign(grid.numFaces(a), 0.0);
+      pressureGradient[a].assign(grid.numFaces(a), 0.0);
+      eps[a] = epsGradient[a].data();
+      pres[a] = pressureGradient[a].data();
+    }
+    const auto model = makeStressModel("ss");
+    wallLayerGradients(grid, WallSet{}, r, *model, cells.epsS.data(), cells.centreOfMass.data(), cells.count.data(),
+                       cells.theta.data(), 4, eps, pres);
+  }
+  double floorGradient() const { return epsGradient[2][grid.faceIndex(2, 0, 0, 0)]; }
+  double ceilingGradient() const { return epsGradient[2][grid.faceIndex(2, 0, 0, 4)]; }
+  double slope(double beta, int layer) const {   // d eps / dz of the sampled profile
+    return cells.epsS[grid.index(0, 0, layer)] * beta / (0.01 - 0.5 * test::kDiameter);
+  }
+};
+
+TEST(WallGradient, AUniformPackingShowsNoWallGradient) {
+  const WallLayer layer(0.0);
+  const double scale = std::abs(layer.slope(1.0, 0));   // the gradient of beta = 1
+  EXPECT_LT(std::abs(layer.floorGradient()), 0.02 * scale);
+  EXPECT_LT(std::abs(layer.ceilingGradient()), 0.02 * scale);
+}
+
+TEST(WallGradient, ALayerCrowdingAgainstAWallShowsItsGradientAtThatWall) {
+  const WallLayer layer(-1.0);   // denser towards each wall
+  EXPECT_NEAR(layer.floorGradient(), layer.slope(-1.0, 0), 0.05 * std::abs(layer.slope(-1.0, 0)));
+  EXPECT_NEAR(layer.ceilingGradient(), -layer.slope(-1.0, 3), 0.05 * std::abs(layer.slope(-1.0, 3)));
+  // the solids pressure rises towards the wall: d p_s / dz < 0 at the floor, > 0 at the ceiling
+  EXPECT_LE(layer.pressureGradient[2][layer.grid.faceIndex(2, 0, 0, 0)], 0.0);
+  EXPECT_GE(layer.pressureGradient[2][layer.grid.faceIndex(2, 0, 0, 4)], 0.0);
+}
+
+TEST(WallGradient, AParticleFallingIntoAPileOnTheFloorIsPushedBack) {
+  // a dense pile in the bottom half of the floor cells, falling slowly: the
+  // fold maps it wholly to the floor cells, so zero-gradient walls push it
+  // only through the gradient of the face above; with the centre-of-mass
+  // gradient it meets the packing pressure at the floor itself
+  const Grid g({0, 0, 0}, {0.03, 0.03, 0.06}, {3, 3, 6});
+  std::mt19937_64 rng(5);
+  const auto pile = [&] {
+    test::Particles p;
+    const double r = 0.5 * test::kDiameter;
+    for (int i = 0; i < 9 * 120; ++i)   // eps_s about 0.6 in the floor cells, all of it below 5 mm
+      p.add(test::uniformPoint(rng, Vec3(r, r, r), Vec3(0.03 - r, 0.03 - r, 0.005)), Vec3(0, 0, -0.05));
+    return p;
+  };
+  const auto meanPush = [&](WallGradient wallGradient) {
+    test::Particles p = pile();
+    StepperOptions options;
+    options.wallGradient = wallGradient;
+    options.collision.viscousPart = false;
+    Stepper stepper(g, options);
+    const ParticleForcing none{};
+    stepper.beginStep(p.view(), none);
+    stepper.kickBeforeStatistics(p.view(), none);
+    stepper.accumulate(p.view());
+    stepper.finalise();
+    stepper.kickAfterStatistics(p.view(), none);
+    EXPECT_GT(stepper.cells().epsS[g.index(1, 1, 0)], 0.5);
+    stepper.applyCollisions(p.view());   // no walls: the push alone
+    double push = 0.0;   // of the particles within 2.5 mm of the floor, a quarter of the cell
+    int n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.position(i)[2] < 0.0025) push += p.velocity(i)[2] + 0.05, ++n;
+    return push / n;
+  };
+  const double zero = meanPush(WallGradient::Zero), moment = meanPush(WallGradient::CentreOfMass);
+  // both are bounded by eq. 27's limit (1+e)|u_i|; zero-gradient walls
+  // reach these particles only through the quarter weight of the face above
+  EXPECT_GT(moment, 1.5 * zero);
+}
+
 }  // namespace
 }  // namespace cpm

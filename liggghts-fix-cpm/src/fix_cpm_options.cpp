@@ -166,6 +166,8 @@ const std::map<std::string, Handler>& handlers() {
        [](ArgReader& r, FixCpmOptions& o) { o.wallFriction = r.choice("wall friction", cpm::wallFrictionNames()); }},
       {"wall_fraction",
        [](ArgReader& r, FixCpmOptions& o) { o.wallFraction = r.choice("wall-cell solids fraction", {"fold", "reachable"}); }},
+      {"wall_gradient",
+       [](ArgReader& r, FixCpmOptions& o) { o.wallGradient = r.choice("wall gradient", cpm::wallGradientNames()); }},
       {"packing",
        [](ArgReader& r, FixCpmOptions& o) { o.packing = r.choice("packing correction", cpm::packingCorrectionNames()); }},
       {"gas", [](ArgReader& r, FixCpmOptions& o) { o.coupled = r.choice("gas mode", {"none", "coupled"}) == "coupled"; }},

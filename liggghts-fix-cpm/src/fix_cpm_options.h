@@ -58,6 +58,7 @@ struct FixCpmOptions {
   std::string relativeVelocity = "geometric";   // du_rel against: geometric | mass (section 7a)
   std::string wallFriction = "impulse";  // impulse (eq. 32) | approach (eq. 32 once per step) | continuum (mu_w p_s A traction), section 9
   std::string wallFraction = "fold";     // fold | reachable: the eps_s the stress sees in wall cells, section 4
+  std::string wallGradient = "zero";    // zero | moment: the packing gradient on wall faces, section 7a
   std::string packing = "explicit";     // explicit (eqs. 26-27) | implicit (grid solve, 1 rank), section 7c
 
   std::array<WallOptions, NUM_WALL_FACES> walls{};

@@ -31,6 +31,7 @@ cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const Pa
   s.collision.packing = cpm::packingCorrectionFromName(o.packing);   // section 7c
   s.wallFriction = cpm::wallFrictionFromName(o.wallFriction);   // section 9
   s.wallPacking = o.wallFraction == "reachable" ? cpm::WallPacking::Reachable : cpm::WallPacking::Fold;   // section 4
+  s.wallGradient = cpm::wallGradientFromName(o.wallGradient);   // section 7a
   s.wallReach = 0.5 * particles.meanDiameter;
   s.collision.pressurePart = o.correction == "both" || o.correction == "pressure";
   s.collision.viscousPart = o.correction == "both" || o.correction == "viscous";

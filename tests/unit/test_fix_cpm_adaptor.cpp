@@ -68,7 +68,8 @@ TEST(FixCpmStepperOptions, EveryOptionReachesCpmCore) {
 
 TEST(FixCpmStepperOptions, TheWallAndReferenceChoicesReachCpmCore) {
   const cfdcpm::FixCpmOptions o = cfdcpm::parseFixCpmOptions(
-      words("cells 3 15 45 wall_friction continuum relative_velocity mass wall_fraction reachable packing implicit"));
+      words("cells 3 15 45 wall_friction continuum relative_velocity mass wall_fraction reachable packing implicit "
+            "wall_gradient moment"));
   cfdcpm::ParticleProperties particles;
   particles.meanDiameter = 3e-3;
   const cpm::StepperOptions s = cfdcpm::toStepperOptions(o, 2e-4, particles);
@@ -77,11 +78,13 @@ TEST(FixCpmStepperOptions, TheWallAndReferenceChoicesReachCpmCore) {
   EXPECT_EQ(s.wallPacking, cpm::WallPacking::Reachable);
   EXPECT_DOUBLE_EQ(s.wallReach, 1.5e-3);   // the mean radius
   EXPECT_EQ(s.collision.packing, cpm::PackingCorrection::Implicit);
+  EXPECT_EQ(s.wallGradient, cpm::WallGradient::CentreOfMass);
   const cpm::StepperOptions d = cfdcpm::toStepperOptions(cfdcpm::parseFixCpmOptions(words("cells 3 15 45")), 2e-4, {});
   EXPECT_EQ(d.wallFriction, cpm::WallFriction::Impulse);
   EXPECT_EQ(d.collision.relativeReference, cpm::RelativeReference::Geometric);
   EXPECT_EQ(d.wallPacking, cpm::WallPacking::Fold);
   EXPECT_EQ(d.collision.packing, cpm::PackingCorrection::Explicit);
+  EXPECT_EQ(d.wallGradient, cpm::WallGradient::Zero);
 }
 
 TEST(FixCpmStepperOptions, DefaultsAreThePapers) {

@@ -130,6 +130,7 @@ TEST(FixCpmOptions, ErrorsNameTheProblem) {
       {"cells 3 15 45 wall_friction coulomb", "unknown wall friction 'coulomb' (valid: impulse, approach, continuum)"},
       {"cells 3 15 45 relative_velocity cell", "unknown reference 'cell' (valid: geometric, mass)"},
       {"cells 3 15 45 wall_fraction cut", "unknown wall-cell solids fraction 'cut' (valid: fold, reachable)"},
+      {"cells 3 15 45 wall_gradient image", "unknown wall gradient 'image' (valid: zero, moment)"},
       {"cells 3 15 45 packing mppic", "unknown packing correction 'mppic' (valid: explicit, implicit)"},
   };
   for (const Case& c : cases) {

@@ -67,7 +67,8 @@ struct StepperOptions {
   WallSet walls{};                  // xlo xhi ylo yhi zlo zhi, Table 3 defaults
   WallFriction wallFriction = WallFriction::Impulse;   // section 9
   WallPacking wallPacking = WallPacking::Fold;         // section 4
-  double wallReach = 1.25e-3;       // r of WallPacking::Reachable [m] (Table 3's radius)
+  WallGradient wallGradient = WallGradient::Zero;      // section 7a, wall faces of the face gradients
+  double wallReach = 1.25e-3;       // r of WallPacking::Reachable and WallGradient::CentreOfMass [m] (Table 3's radius)
   ImplicitPackingOptions implicitPacking;   // collision.packing == Implicit (section 7c)
 };
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cpm/grid.hpp"
+#include "cpm/stress.hpp"
 
 namespace cpm {
 
@@ -77,5 +78,30 @@ void reachableFraction(const Grid& grid, const WallSet& walls, double reach, con
 // U_s (3 per cell). Returns the number of wall cells whose friction hit the bound.
 std::size_t wallFrictionForces(const Grid& grid, const WallSet& walls, const double* pressure,
                                const double* bulkDensity, const double* solidsVelocity, double dt, double* force);
+
+// The gradient that the face gradients of section 7a carry on the wall
+// faces [choice] (docs/model.md section 7a): Zero (default): zero-gradient
+// wall values. CentreOfMass: the sub-cell gradient that the wall cell's
+// centre of mass shows. The fold of section 4 maps every particle between a
+// wall and its cell's centre wholly to that cell, so a layer crowding
+// against the wall changes no mapped field and meets no packing pressure.
+enum class WallGradient { Zero, CentreOfMass };
+WallGradient wallGradientFromName(const std::string& name);   // wallGradientNames(): "zero" | "moment"
+const std::vector<std::string>& wallGradientNames();
+
+// WallGradient::CentreOfMass: on the faces of every enabled wall (axes with
+// at least 2 cells), the face gradients of eps_s and p_s from the wall
+// cell's centre-of-mass offset. Particle centres spread linearly over the
+// reachable span of length L = h - reach have their centre of mass
+// delta = beta L / 12 from the span's middle, for the profile
+// eps(x) = eps_c (1 + beta (x - mid) / L); so d eps / dx = 12 eps_c delta / L^2,
+// with |beta| <= 2 (a density that stays non-negative over the span), and
+// d p_s / dx is the secant of model's p_s over the span's two ends.
+// Cells with fewer than minCount particle centres keep 0. eps_s (the
+// fraction the stress sees), centreOfMass (3 per cell, absolute), count
+// and theta per cell.
+void wallLayerGradients(const Grid& grid, const WallSet& walls, double reach, const StressModel& model,
+                        const double* epsS, const double* centreOfMass, const double* count, const double* theta,
+                        int minCount, double* const epsGradient[3], double* const pressureGradient[3]);
 
 }  // namespace cpm
