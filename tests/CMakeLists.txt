@@ -310,6 +310,19 @@ if(TARGET cpmFoam)
      && grep -q 'locateModel engine: the cell of a particle' log.cpmFoam \
      && grep -q 'dividedProps alphaMin 0.35: minVoidfraction' log.cpmFoam \
      && grep -q '100 particle step(s) of 1e-05 s per fluid step' log.cpmFoam")
+  # (issue 23) a CFDEM tutorial's layout and files as written (cases/tests/cfdemTutorial)
+  add_test(NAME cfdem_tutorial_case
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cfdem-tutorial.sh ${PROJECT_BINARY_DIR}/bin ${TEST_WORK}/cfdem_tutorial_case 2)
+  set_tests_properties(cfdem_tutorial_case PROPERTIES LABELS integration TIMEOUT 600 PROCESSORS 2)
+  # (issue 23) Archimedes with CFDEM's meaning: a bead settling in water (0/rho, constant/g) reaches the
+  # terminal velocity of its buoyant weight V (rho_p - rho_f) g; without the buoyancy it is 67% faster,
+  # counted twice 67% slower
+  foreach(mode cpm dem)
+    add_test(NAME coupled_settling_water_archimedes_${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/settling-water.sh ${PROJECT_BINARY_DIR}/bin
+              ${TEST_WORK}/coupled_settling_water_archimedes_${mode} ${mode})
+    set_tests_properties(coupled_settling_water_archimedes_${mode} PROPERTIES LABELS integration TIMEOUT 300)
+  endforeach()
   # (issue 13) cmake --install into a temporary prefix; the smoke case runs
   # from there with only P/etc/cfd-cpm.sh on the paths
   add_test(NAME install_prefix_smoke

@@ -38,17 +38,30 @@ else
 fi
 pass=(-x WM_PROJECT_DIR)   # the environment the ranks need, where it is set
 for v in OMPI_ALLOW_RUN_AS_ROOT OMPI_ALLOW_RUN_AS_ROOT_CONFIRM; do [ -n "${!v:-}" ] && pass+=(-x "$v"); done
+# system/decomposeParDict is read and written by OpenFOAM's own parser
+# (foamDictionary), so any valid spelling of it works (spacing, comments,
+# coeffs or simpleCoeffs)
+decomposition() {   # ENTRY: its value, or nothing when the dictionary lacks it
+  foamDictionary -entry "$1" -value system/decomposeParDict 2>/dev/null || true
+}
+simple_coeffs() {   # the sub-dictionary the simple method reads: coeffs, else simpleCoeffs
+  if [ -n "$(decomposition coeffs/n)" ] || [ -z "$(decomposition simpleCoeffs/n)" ]; then echo coeffs; else echo simpleCoeffs; fi
+}
+set_entry() {   # ENTRY VALUE
+  foamDictionary -entry "$1" -set "$2" system/decomposeParDict > /dev/null 2>> log.decomposePar ||
+    { echo "run-app.sh: cannot set $1 in system/decomposeParDict (log.decomposePar)" >&2; exit 1; }
+}
 set_decomposition() {   # method [a b c]
-  sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/; s/^method .*/method          $1;/" system/decomposeParDict
+  set_entry numberOfSubdomains "$np"
+  set_entry method "$1"
   if [ "$1" = simple ]; then
-    if grep -q "^coeffs" system/decomposeParDict; then
-      sed -i "s/^coeffs .*/coeffs          { n ($2 $3 $4); }/" system/decomposeParDict
-    else
-      echo "coeffs          { n ($2 $3 $4); }" >> system/decomposeParDict
-    fi
+    local coeffs; coeffs=$(simple_coeffs)
+    if [ -n "$(decomposition "$coeffs")" ]; then set_entry "$coeffs/n" "($2 $3 $4)"; else set_entry "$coeffs" "{ n ($2 $3 $4); }"; fi
   fi
 }
 if [ "$np" -gt 1 ] && [ "$resume" = 0 ]; then
+  [ -f system/decomposeParDict ] || { echo "run-app.sh: NP $np needs system/decomposeParDict" >&2; exit 2; }
+  : > log.decomposePar
   case "$decompose" in
     scotch) set_decomposition ptscotch ;;   # Debian's serial scotch plug-in is a stub: see below
     simple:*)
@@ -57,9 +70,12 @@ if [ "$np" -gt 1 ] && [ "$resume" = 0 ]; then
         echo "run-app.sh: --decompose $decompose: A x B x C must be $np sub-domains (the rank count)" >&2; exit 2; }
       set_decomposition simple "$a" "$b" "$c" ;;
     "")
-      method=$(sed -n 's/^method *\([a-zA-Z]*\);.*/\1/p' system/decomposeParDict)
+      method=$(decomposition method)
       if [ "$method" = simple ]; then
-        read -r a b c <<< "$(sed -n 's/.*n (\([0-9]*\) \([0-9]*\) \([0-9]*\)).*/\1 \2 \3/p' system/decomposeParDict)"
+        n=$(decomposition "$(simple_coeffs)/n")
+        read -r a b c <<< "$(tr -d '()' <<< "$n")"
+        [[ "${a:-} ${b:-} ${c:-}" =~ ^[1-9][0-9]*\ [1-9][0-9]*\ [1-9][0-9]*$ ]] || {
+          echo "run-app.sh: system/decomposeParDict: method simple needs n (a b c) in coeffs or simpleCoeffs, got '$n'" >&2; exit 2; }
         split=0; for k in $a $b $c; do [ "$k" -gt 1 ] && split=$((split + 1)); done
         if [ "$split" -le 1 ]; then   # one split axis (or none: z): it takes the rank count
           if [ "$a" -gt 1 ]; then a=$np; elif [ "$b" -gt 1 ]; then b=$np; else c=$np; fi
@@ -73,7 +89,7 @@ if [ "$np" -gt 1 ] && [ "$resume" = 0 ]; then
       fi ;;
     *) echo "run-app.sh: --decompose '$decompose' is not simple:AxBxC or scotch" >&2; exit 2 ;;
   esac
-  if [ "$(sed -n 's/^method *\([a-zA-Z]*\);.*/\1/p' system/decomposeParDict)" = ptscotch ]; then
+  if [ "$(decomposition method)" = ptscotch ]; then
     # Debian's OpenFOAM v1912 ships libscotchDecomp.so as the dummy stub
     # (decomposePar: "Please install <scotch>"); its MPI plug-in ptscotch is
     # real, and redistributePar -decompose runs it on the ranks
@@ -82,7 +98,7 @@ if [ "$np" -gt 1 ] && [ "$resume" = 0 ]; then
     mpirun -np "$np" ${CFDCPM_MPIRUN_ARGS:-} "${pass[@]}" redistributePar -decompose -parallel > log.decomposePar 2>&1 \
       || { tail -n 20 log.decomposePar; exit 1; }
   else
-    decomposePar -force > log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
+    decomposePar -force >> log.decomposePar 2>&1 || { tail -n 20 log.decomposePar; exit 1; }
   fi
 fi
 # The application runs in the background (run-lib.sh): a SIGTERM or SIGUSR1

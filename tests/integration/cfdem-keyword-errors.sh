@@ -16,8 +16,14 @@ expect two_drag_laws "forceModels: two drag laws, GidaspowDrag and KochHillDrag"
   "edit=$props:\$a forceModels (GidaspowDrag KochHillDrag);"
 expect drag_disagrees "dragModel GidaspowDrag and forceModels' KochHillDrag disagree" -- \
   "edit=$props:\$a forceModels (KochHillDrag gradPForce);"
-expect archimedes "forceModels: Archimedes: buoyancy is part of gradPForce" -- \
-  "edit=$props:\$a forceModels (GidaspowDrag Archimedes);"
+expect archimedes_without_g "forceModels Archimedes needs the gravity constant/g" -- \
+  "edit=$props:\$a forceModels (GidaspowDrag gradPForce Archimedes);"
+expect archimedes_ib "forceModels: ArchimedesIB is the immersed-boundary solvers' buoyancy" -- \
+  "edit=$props:\$a forceModels (GidaspowDrag ArchimedesIB);"
+expect field_store_unknown "fieldStoreProps: vectorFieldNames Uf: cpmFoam has no field Uf" -- \
+  "edit=$props:\$a forceModels (GidaspowDrag gradPForce fieldStore); fieldStoreProps { scalarFieldNames (); vectorFieldNames (Uf); }"
+expect regex_key_unknown "regular-expression key \"(dragModell|foo)\" in couplingProperties matches none" -- \
+  "edit=$props:\$a \"(dragModell|foo)\" GidaspowDrag;"
 expect coupling_interval "couplingInterval 7 (particle steps per coupling step) but the fluid time step" -- \
   "edit=$props:\$a couplingInterval 7;"
 expect explicit_couple "momCoupleModels: explicitCouple: cpmFoam couples the drag implicitly" -- \

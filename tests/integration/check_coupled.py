@@ -145,12 +145,13 @@ def count(args):
     print("check_coupled.py: OK")
 
 
-def terminal_velocity(d, rho_p, rho, mu):
-    """m g = V 0.75 Cd rho u^2 / d (Wen-Yu at eps_f = 1), Cd from Re = rho u d / mu."""
+def terminal_velocity(d, rho_p, rho, mu, buoyancy=False):
+    """m g = V 0.75 Cd rho u^2 / d (Wen-Yu at eps_f = 1), Cd from Re = rho u d / mu;
+    with buoyancy the weight is the buoyant one, V (rho_p - rho) g."""
     def residual(u):
         re = rho * u * d / mu
         cd = 24 / re * (1 + 0.15 * re ** 0.687) if re < 1000 else 0.44
-        return 0.75 * cd * rho * u * u / d - rho_p * G
+        return 0.75 * cd * rho * u * u / d - (rho_p - (rho if buoyancy else 0.0)) * G
     lo, hi = 1e-9, 100.0
     for _ in range(200):
         mid = 0.5 * (lo + hi)
@@ -162,7 +163,7 @@ def terminal_velocity(d, rho_p, rho, mu):
 
 
 def terminal(args):
-    expected = terminal_velocity(args.d, args.rho_p, args.rho, args.mu)
+    expected = terminal_velocity(args.d, args.rho_p, args.rho, args.mu, args.buoyancy)
     got = abs(thermo_column(args.log, args.column, args.first_step)[-1])
     check_relative(f"settling velocity {got:.5g} m/s vs terminal velocity {expected:.5g} m/s",
                    abs(got - expected) / expected, args.rtol)
@@ -240,6 +241,7 @@ def main():
     t.add_argument("--rho-p", type=float, required=True)
     t.add_argument("--from", dest="first_step", type=float, default=0)
     t.add_argument("--rtol", type=float, default=0.02)
+    t.add_argument("--buoyancy", action="store_true", help="the buoyant weight V (rho_p - rho) g (Archimedes)")
     q = sub.add_parser("continuity")
     q.add_argument("log")
     q.add_argument("--below", type=float, default=1e-6)

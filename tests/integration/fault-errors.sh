@@ -11,6 +11,12 @@
 # 4. CPM mode: fix cpm's cell-sum check stops LIGGGHTS, and cpmFoam's output
 #    repeats LIGGGHTS' message;
 # and before the first step:
+# LIGGGHTS' own errors reach cpmFoam's output with the file that holds them
+# (issue 23): one found while the script is read (fix print into a folder
+# that does not exist: Error::one, on LIGGGHTS' screen only), one while it
+# runs (a thermo column of no variable, at the first run's set-up), and one
+# that the script's `log` command sends elsewhere (CFDEM's
+# `log ../DEM/log.liggghts`);
 # 5. an output folder that cannot be written (CFD/restart is a file);
 # 6. a disk without room for the run's writes.
 set -uo pipefail
@@ -30,6 +36,16 @@ ls -d "$work"/particle_inf_dem/CFD/0.* > /dev/null 2>&1 || { echo "FAILED partic
 ls "$work"/particle_inf_dem/CFD/restart/*.complete > /dev/null 2>&1 && { echo "FAILED particle_inf_dem: a restart pair"; failed=1; }
 expect particle_inf_cpm "cpmFoam: LIGGGHTS stopped the run: ERROR: fix cpm: non-finite cell statistics" FOAM_SIGFPE=false -- \
   "edit=DEM/in.liggghts_cpm:\$a set atom 1 vz 1e400"
+expect print_missing_folder "LIGGGHTS stopped the run: ERROR on proc 0: Cannot open fix print file ../DEM/missing/velocity.txt" -- \
+  mode=dem "edit=DEM/in.liggghts_dem:\$a fix pr all print 10 step file ../DEM/missing/velocity.txt"
+grep -q "LIGGGHTS wrote it to its screen only" "$work/print_missing_folder/CFD/log.cpmFoam" \
+  || { echo "FAILED print_missing_folder: where the error was is not said"; failed=1; }
+expect error_at_first_run "LIGGGHTS stopped the run: ERROR: Could not find thermo custom variable name" -- \
+  mode=dem "edit=DEM/in.liggghts_dem:\$a thermo_style custom step v_undefined"
+expect error_in_other_log "LIGGGHTS stopped the run: ERROR: Unknown command: not_a_command" -- \
+  mode=dem "edit=DEM/in.liggghts_dem:1i log ../DEM/log.liggghts" "edit=DEM/in.liggghts_dem:\$a not_a_command"
+grep -q "also in .*/DEM/log.liggghts" "$work/error_in_other_log/CFD/log.cpmFoam" \
+  || { echo "FAILED error_in_other_log: the log it is in is not named"; failed=1; }
 expect unwritable_folder "cannot write in" -- touch=CFD/restart
 expect disk_full "MB free, and this run writes about" CFDCPM_TEST_FREE_BYTES=1000 --
 exit $failed

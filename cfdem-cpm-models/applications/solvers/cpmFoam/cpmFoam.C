@@ -28,6 +28,8 @@
 #include "patchPressure.H"
 #include "cpmRestart.H"
 #include "cpmFaultReport.H"
+#include "cpmFluidDensity.H"
+#include "cpmLiggghtsCommands.H"
 
 int main(int argc, char *argv[])
 {
@@ -56,6 +58,7 @@ int main(int argc, char *argv[])
         cpmFaultReport::setPhase("the start-up (the LIGGGHTS script)");
         cpmParticleCloud cloud(mesh, couplingProperties, rho.value(), nu.value());
         const bool modelA = cloud.modelType() == cpmParticleCloud::ModelType::A;
+        const cpmLiggghtsCommands liggghtsCommands(runTime);   // CFDEM's constant/liggghtsCommands
 
         cloud.initialise(voidfraction, Us, Ksl, KslUs);
         if (!sigStopAtWriteNow::active())
@@ -143,6 +146,8 @@ int main(int argc, char *argv[])
                     << " disk?): no restart pair at that time" << exit(FatalError);
             }
             cloud.writeRestart(voidfraction, Us, Ksl, KslUs);
+            const bool end = runTime.value() >= runTime.endTime().value() - 0.5*runTime.deltaTValue();
+            liggghtsCommands.afterWrite(runTime, cloud.exchange(), end);   // writeLiggghts
         };
 
         Info<< "\nStarting time loop\n" << endl;

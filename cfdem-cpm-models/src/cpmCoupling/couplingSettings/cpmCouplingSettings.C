@@ -133,6 +133,40 @@ void checkExplicitForceProps(const dictionary& props, const word& force)
     checkProps(props, force, wordList{"treatForceExplicit", "treatForceDEM", "useAddedMass", "useU", "divTauFieldName"});
 }
 
+// ArchimedesProps: CFDEM's gravityFieldName (the uniform field constant/<name>)
+void checkArchimedesProps(const dictionary& props)
+{
+    if (props.found("twoDimensional"))
+        stop(props, "ArchimedesProps: twoDimensional: cpmFoam's particles are spheres in 3D (remove the entry)");
+    if (props.found("treatForceDEM") && !props.get<bool>("treatForceDEM"))
+        stop(props, "ArchimedesProps: treatForceDEM false: in Model A the buoyancy acts on the particles only (the"
+             " gas equation has no gravity); remove the entry");
+    checkProps(props, "Archimedes", wordList{"gravityFieldName", "treatForceDEM", "treatForceExplicit"});
+}
+
+// fieldStoreProps: CFDEM stores copies of fields for post-processing; the
+// fields cpmFoam has are written at every write time anyway
+void checkFieldStore(const dictionary& props)
+{
+    const wordList written{"U", "p", "voidfraction", "Us", "Ksl", "phi"};
+    wordList stored;
+    for (const char* list : {"scalarFieldNames", "vectorFieldNames"})
+    {
+        if (!props.found(list)) continue;
+        for (const word& name : props.get<wordList>(list))
+        {
+            if (!written.found(name))
+                stop(props, "fieldStoreProps: " + std::string(list) + " " + name + ": cpmFoam has no field " + name
+                     + "; it writes " + joined(written) + " at every write time");
+            stored.append(name);
+        }
+    }
+    checkProps(props, "fieldStore", wordList{"scalarFieldNames", "vectorFieldNames"});
+    Info<< "cpmCouplingSettings: forceModels fieldStore: "
+        << (stored.empty() ? std::string("no fields named") : joined(stored) + " written at every write time").c_str()
+        << " (cpmFoam writes " << joined(written).c_str() << " anyway; fieldStore adds nothing)" << endl;
+}
+
 // gradPForce and viscForce are Model A's: Model B has the pressure gradient in
 // the drag (K_i / eps_f), as CFDEM, which refuses them in B too
 void checkExplicitForcesOfModel(const dictionary& in, const wordList& forces, const word& modelType)
@@ -169,12 +203,23 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
         {
             explicitForces.append(name);
         }
-        else if ((name == "Archimedes" || name == "ArchimedesIB") && modelType == "A")
+        else if (name == "Archimedes" && modelType == "A")
         {
-            stop(in, "forceModels: " + name + ": buoyancy is part of gradPForce here (the gas pressure"
-                 " gradient at the particle); remove " + name);
+            // CFDEM's meaning: -rho_f V_i g on the particles only (its treatForceDEM
+            // for Model A). The gas equation has no gravity, as cfdemSolverPiso's, so
+            // grad p holds no hydrostatic part and gradPForce no buoyancy
+            explicitForces.append(name);
         }
-        else if (name == "Archimedes" || name == "ArchimedesIB")
+        else if (name == "fieldStore")
+        {
+            checkFieldStore(in.subOrEmptyDict("fieldStoreProps"));
+        }
+        else if (name == "ArchimedesIB")
+        {
+            stop(in, "forceModels: ArchimedesIB is the immersed-boundary solvers' buoyancy; cpmFoam's is Archimedes"
+                 " (Model A)");
+        }
+        else if (name == "Archimedes")
         {
             stop(in, "forceModels: " + name + ": cpmFoam's Model B has no buoyancy force on the particles (in a"
                  " gas-solid bed it is rho_f/rho_p of their weight); remove " + name + ", or use modelType A"
@@ -187,7 +232,8 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
         else
         {
             stop(in, "forceModels: " + name + " is a force model cpmFoam does not have; it has the drag laws "
-                 + joined(drags) + " and the explicit forces gradPForce, viscForce");
+                 + joined(drags) + ", the explicit forces gradPForce, viscForce, Archimedes (Model A) and"
+                 " fieldStore");
         }
     }
     if (drag.empty()) stop(in, "forceModels lists no drag law: add one of " + joined(drags));
@@ -199,7 +245,11 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
     out.remove("forceModels");
     out.set("dragModel", drag);
     out.set("explicitForces", explicitForces);   // read() checks them against the model
-    for (const word& f : explicitForces) checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
+    for (const word& f : explicitForces)
+    {
+        if (f == "Archimedes") checkArchimedesProps(in.subOrEmptyDict("ArchimedesProps"));
+        else checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
+    }
     Info<< "cpmCouplingSettings: forceModels: dragModel " << drag << ", explicit forces "
         << (explicitForces.empty() ? std::string("none") : joined(explicitForces)).c_str() << endl;
 }
@@ -246,6 +296,9 @@ void translateDataExchange(const dictionary& in, dictionary& out)
         << props.get<fileName>("liggghtsPath") << endl;
 }
 
+// CFDEM's alphaMin where a voidfraction model's Props do not give it
+constexpr scalar cfdemAlphaMin = 0.1;
+
 // the voidfraction model's Props: CFDEM's alphaMin is cpmFoam's minVoidfraction
 void translateVoidFraction(const dictionary& in, dictionary& out)
 {
@@ -262,7 +315,16 @@ void translateVoidFraction(const dictionary& in, dictionary& out)
         }
     }
     checkProps(props, model, wordList{"alphaMin", "scaleUpVol", "weight", "porosity"});
-    if (!props.found("alphaMin")) return;
+    if (!props.found("alphaMin"))
+    {
+        // CFDEM's default for a Props without alphaMin; cpmFoam's own (no CFDEM
+        // Props) is 0.3, which the log says where it applies (cpmParticleCloud)
+        if (!in.found(model + "Props") || in.found("minVoidfraction")) return;
+        out.set("minVoidfraction", cfdemAlphaMin);
+        Info<< "cpmCouplingSettings: " << model << "Props has no alphaMin: CFDEM's default " << cfdemAlphaMin
+            << " as minVoidfraction (the floor of the mapped voidfraction and the drag laws' clamp)" << endl;
+        return;
+    }
     const scalar alphaMin = props.get<scalar>("alphaMin");
     if (in.found("minVoidfraction") && in.get<scalar>("minVoidfraction") != alphaMin)
     {
@@ -300,6 +362,12 @@ void translateSameAsCfdem(const dictionary& in, dictionary& out)
         }
         out.remove("liggghtsCommandModels");
     }
+    if (in.found("debug"))
+    {
+        Info<< "cpmCouplingSettings: debug " << (in.get<bool>("debug") ? "true" : "false") << ": cpmFoam has no"
+            << " debug output; its progress line comes every logInterval coupling steps" << endl;
+        out.remove("debug");
+    }
     if (in.found("turbulenceModelType"))
     {
         Info<< "cpmCouplingSettings: turbulenceModelType: cpmFoam's gas is laminar" << endl;
@@ -313,16 +381,46 @@ void translateSameAsCfdem(const dictionary& in, dictionary& out)
     }
 }
 
+// A regular-expression key whose alternatives all name Props dictionaries,
+// as CFDEM's tutorials write "(engineProps|turboEngineProps)" { ... }
+bool isPropsPattern(const std::string& pattern)
+{
+    std::string alternatives;
+    for (const char c : pattern) if (c != '(' && c != ')') alternatives += c;
+    std::size_t begin = 0;
+    while (true)
+    {
+        const std::size_t end = alternatives.find('|', begin);
+        const std::string one(alternatives.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+        if (one.size() <= 5 || one.compare(one.size() - 5, 5, "Props") != 0) return false;
+        if (end == std::string::npos) return true;
+        begin = end + 1;
+    }
+}
+
 // Any key left must be cpmFoam's, or a Props dictionary (CFDEM files carry
 // Props of models they do not select; those are not read)
 void checkNothingUnknown(const dictionary& in)
 {
     wordList cfdem{"forceModels", "momCoupleModels", "liggghtsCommandModels", "turbulenceModelType",
-                   "checkPeriodicCells"};
+                   "checkPeriodicCells", "debug"};
     for (const SameAsCfdem& s : sameAsCfdem) cfdem.append(word(s.key));
     for (const entry& e : in)
     {
         const word& key = e.keyword();
+        if (e.keyword().isPattern())
+        {
+            // OpenFOAM's lookups (get, found, subDict) match a regular-expression
+            // key as the dictionary does; here it must stand for something read
+            if (isPropsPattern(key) && e.isDict()) continue;
+            bool matches = false;
+            for (const word& k : ownKeys) matches = matches || e.keyword().match(k);
+            for (const word& k : cfdem) matches = matches || e.keyword().match(k);
+            if (matches) continue;
+            stop(in, "regular-expression key \"" + key + "\" in couplingProperties matches none of cpmFoam's keywords"
+                 " (" + joined(ownKeys) + ") nor CFDEM's it reads (" + joined(cfdem) + "), and is not a Props"
+                 " dictionary");
+        }
         if (ownKeys.found(key) || cfdem.found(key)) continue;
         if (e.isDict() && key.size() > 5 && key.compare(key.size() - 5, 5, "Props") == 0) continue;
         if (key == "FoamFile") continue;
@@ -353,8 +451,8 @@ Foam::dictionary Foam::cpmCouplingSettings::read(const dictionary& couplingPrope
     const wordList forces(out.get<wordList>("explicitForces"));
     for (const word& f : forces)
     {
-        if (f != "gradPForce" && f != "viscForce")
-            stop(in, "explicitForces: " + f + " is not valid: gradPForce, viscForce");
+        if (f != "gradPForce" && f != "viscForce" && f != "Archimedes")
+            stop(in, "explicitForces: " + f + " is not valid: gradPForce, viscForce, Archimedes");
     }
     checkExplicitForcesOfModel(in, forces, modelType);
     return out;

@@ -2,6 +2,7 @@
     CFD-CPM: cpmParticleCloud (see cpmParticleCloud.H).
 \*---------------------------------------------------------------------------*/
 #include "cpmParticleCloud.H"
+#include "uniformDimensionedFields.H"
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +36,7 @@ Foam::cpmParticleCloud::cpmParticleCloud
     modelType_(ModelType::A),
     pressureForce_(cpmCouplingSettings::hasExplicitForce(settings_, "gradPForce")),
     viscousForce_(cpmCouplingSettings::hasExplicitForce(settings_, "viscForce")),
+    buoyancy_(Zero),
     minVoidfraction_(settings_.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
     logInterval_(settings_.lookupOrDefault<label>("logInterval", 10)),
     reachableWallFraction_(false),
@@ -93,6 +95,12 @@ Foam::cpmParticleCloud::cpmParticleCloud
     }
     fluid_.density = rho;
     fluid_.viscosity = rho*nu;
+    if (cpmCouplingSettings::hasExplicitForce(settings_, "Archimedes")) buoyancy_ = readBuoyancy();
+    if (!settings_.found("minVoidfraction"))
+    {
+        Info<< "cpmParticleCloud: minVoidfraction " << minVoidfraction_ << " (cpmFoam's default; CFDEM's alphaMin"
+            << " in a voidfraction model's Props defaults to 0.1)" << endl;
+    }
 
     // DEM runs N particle steps per fluid step; CPM runs one.
     const scalar dtFluid = mesh.time().deltaTValue();
@@ -323,11 +331,34 @@ void Foam::cpmParticleCloud::pushToParticles
         for (direction d = 0; d < 3; ++d)
         {
             uf[d] = gas[d];
-            force[d] = -volume*gas[3 + d];   // docs/model.md section 2 (0 without explicit forces)
+            force[d] = volume*(buoyancy_[d] - gas[3 + d]);   // docs/model.md section 2 (0 without explicit forces)
         }
         if (modelType_ == ModelType::B) K /= std::max(gas[6], minVoidfraction_);
         atoms.dragCoefficient[i] = K;
     }
+}
+
+
+Foam::vector Foam::cpmParticleCloud::readBuoyancy() const
+{
+    const word name(settings_.subOrEmptyDict("ArchimedesProps").lookupOrDefault<word>("gravityFieldName", "g"));
+    IOobject io(name, mesh_.time().constant(), mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false);
+    if (!io.typeHeaderOk<uniformDimensionedVectorField>(true))
+    {
+        FatalErrorInFunction
+            << "forceModels Archimedes needs the gravity constant/" << name << " (a uniformDimensionedVectorField,"
+            << " as CFDEM's cases have it; ArchimedesProps gravityFieldName names it)" << exit(FatalError);
+    }
+    const uniformDimensionedVectorField g(io);
+    if (g.dimensions() != dimAcceleration)
+    {
+        FatalErrorInFunction
+            << io.objectPath() << " has dimensions " << g.dimensions() << ", not an acceleration's" << exit(FatalError);
+    }
+    const vector buoyancy(-fluid_.density*g.value());
+    Info<< "cpmParticleCloud: Archimedes: -rho_f V_i g = V_i " << buoyancy << " N/m^3 on each particle (g from "
+        << io.objectPath() << "; the gas equation has no gravity, so gradPForce holds no buoyancy)" << endl;
+    return buoyancy;
 }
 
 

@@ -49,6 +49,7 @@ private:
     ModelType modelType_;
     bool pressureForce_;                // gradPForce: -V_i grad p on each particle
     bool viscousForce_;                 // viscForce: V_i div tau on each particle
+    vector buoyancy_;                   // Archimedes: -rho_f g, times V_i on each particle (else 0)
     cpm::FluidProperties fluid_;
     scalar minVoidfraction_;
     label logInterval_;
@@ -98,6 +99,8 @@ private:
     (
         volScalarField& voidfraction, volVectorField& Us, volScalarField& Ksl, volVectorField& KslUs
     );
+    //- Archimedes' -rho_f g, from the uniform field constant/<gravityFieldName>
+    vector readBuoyancy() const;
     //- wallFractionFactor_ from the particles' mean radius (collective)
     void reachableWallFactors(const localParticles& atoms);
 

@@ -27,6 +27,7 @@
 #include "Vector.H"
 
 #include <mpi.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -49,11 +50,17 @@
 
 namespace
 {
-// LIGGGHTS stops a run on an error by exit(1) (Error::all), with its message
-// in log.liggghts only: this exit handler repeats it in cpmFoam's output,
-// where the user looks. Armed while LIGGGHTS runs (InLiggghts), rank 0 only.
-std::string liggghtsLogToReport;
-std::streamoff liggghtsLogStart = 0;   // a resumed run appends: older errors are not this run's
+// LIGGGHTS stops on an error with Error::all (rank 0 prints "ERROR: ..." to
+// its screen and to the log file that the script's last `log` command
+// opened, then exit(1)) or Error::one (the rank that found it prints
+// "ERROR on proc N: ..." to its screen only, then MPI_Abort). Its screen
+// is therefore a stream of ours on every rank (errorScreen): each ERROR
+// line goes to cpmFoam's output the moment LIGGGHTS prints it, since the
+// process ends right after, with the log file that also holds it. The
+// exit handler covers an exit from inside LIGGGHTS without an ERROR line.
+LAMMPS_NS::LAMMPS* reportingLiggghts = nullptr;
+std::string screenLine;
+bool errorRepeated = false;
 bool insideLiggghts = false;
 
 struct InLiggghts
@@ -62,21 +69,69 @@ struct InLiggghts
     ~InLiggghts() { insideLiggghts = false; }
 };
 
-void reportLiggghtsError()
+// The path of LIGGGHTS' open log file (wherever the script's `log` sent it)
+std::string liggghtsLogPath()
 {
-    if (!insideLiggghts || liggghtsLogToReport.empty()) return;
-    std::ifstream log(liggghtsLogToReport);
-    log.seekg(liggghtsLogStart);
-    std::string line, error;
-    while (std::getline(log, line))
-    {
-        if (line.compare(0, 6, "ERROR:") == 0) error = line;
-    }
+    if (!reportingLiggghts || !reportingLiggghts->logfile) return "";
+    const std::string link("/proc/self/fd/" + std::to_string(fileno(reportingLiggghts->logfile)));
+    char target[4096];
+    const ssize_t n = readlink(link.c_str(), target, sizeof(target) - 1);
+    return n > 0 ? std::string(target, std::size_t(n)) : std::string();
+}
+
+void reportLine(const std::string& line)
+{
+    if (line.compare(0, 5, "ERROR") != 0) return;
+    const bool inLog = line.compare(0, 6, "ERROR:") == 0;   // Error::all also writes the log
+    const std::string log(inLog ? liggghtsLogPath() : std::string());
+    const std::string where
+    (
+        log.empty() ? "LIGGGHTS wrote it to its screen only, not to a log file" : "also in " + log
+    );
     std::fprintf
     (
-        stdout, "\n--> cpmFoam: LIGGGHTS stopped the run: %s\n    (see %s; Allrun --resume goes on from the"
-        " newest complete restart pair)\n", error.empty() ? "(no ERROR line in its log)" : error.c_str(),
-        liggghtsLogToReport.c_str()
+        stdout, "\n--> cpmFoam: LIGGGHTS stopped the run: %s\n    (%s; Allrun --resume goes on from the"
+        " newest complete restart pair)\n", line.c_str(), where.c_str()
+    );
+    std::fflush(stdout);
+    errorRepeated = true;
+}
+
+ssize_t screenWrite(void*, const char* text, size_t size)
+{
+    for (size_t i = 0; i < size; ++i)
+    {
+        if (text[i] != '\n') { screenLine += text[i]; continue; }
+        reportLine(screenLine);
+        screenLine.clear();
+    }
+    return ssize_t(size);
+}
+
+int screenClose(void*)
+{
+    reportLine(screenLine);
+    screenLine.clear();
+    return 0;
+}
+
+// Unbuffered: Error::one aborts without flushing
+FILE* errorScreen()
+{
+    cookie_io_functions_t io{nullptr, screenWrite, nullptr, screenClose};
+    FILE* screen = fopencookie(nullptr, "w", io);
+    if (screen) std::setvbuf(screen, nullptr, _IONBF, 0);
+    return screen;
+}
+
+void reportSilentExit()
+{
+    if (!insideLiggghts || errorRepeated) return;
+    const std::string log(liggghtsLogPath());
+    std::fprintf
+    (
+        stdout, "\n--> cpmFoam: LIGGGHTS ended the process without an ERROR line%s%s\n",
+        log.empty() ? "" : "; its log: ", log.c_str()
     );
     std::fflush(stdout);
 }
@@ -175,12 +230,10 @@ public:
         };
         int argc = sizeof(args)/sizeof(args[0]);
         lmp_ = new LAMMPS_NS::LAMMPS(argc, const_cast<char**>(args), MPI_COMM_WORLD);
-        if (Pstream::master())
-        {
-            static const bool registered = std::atexit(reportLiggghtsError) == 0;
-            if (registered) liggghtsLogToReport = cwd()/"log.liggghts";
-            liggghtsLogStart = std::streamoff(std::max(off_t(0), fileSize(liggghtsLogToReport)));
-        }
+        lmp_->screen = errorScreen();   // its errors reach cpmFoam's output (above)
+        reportingLiggghts = lmp_;
+        static const bool registered = std::atexit(reportSilentExit) == 0;
+        (void)registered;
         if (resume)
         {
             lmp_->input->one("log log.liggghts append");
@@ -237,7 +290,11 @@ public:
         }
     }
 
-    ~liggghtsInProcess() override { delete lmp_; }
+    ~liggghtsInProcess() override
+    {
+        reportingLiggghts = nullptr;
+        delete lmp_;
+    }
 
     double particleTimeStep() const override { return lmp_->update->dt; }
 

@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: cpmLiggghtsCommands (see cpmLiggghtsCommands.H).
+\*---------------------------------------------------------------------------*/
+#include "cpmLiggghtsCommands.H"
+#include "dataExchangeModel.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include "Switch.H"
+
+Foam::cpmLiggghtsCommands::cpmLiggghtsCommands(const Time& time)
+{
+    const fileName source(time.constant()/"liggghtsCommands");
+    const fileName absolute(time.rootPath()/time.globalCaseName()/source);   // the case's, on every rank
+    if (!isFile(absolute)) return;
+    IFstream is(absolute);
+    const dictionary dict(is);
+    for (const word& model : dict.get<wordList>("liggghtsCommandModels"))
+    {
+        if (model == "runLiggghts") continue;   // every coupling step runs the particle steps
+        if (model == "writeLiggghts")
+        {
+            write_ = true;
+            continue;
+        }
+        FatalIOErrorInFunction(dict)
+            << "liggghtsCommandModels: " << model << ": cpmFoam runs the particle steps (runLiggghts) and writes"
+            << " LIGGGHTS' restart (writeLiggghts); put other LIGGGHTS commands in the script"
+            << " (docs/cfdem-keywords.md)" << exit(FatalIOError);
+    }
+    Info<< "cpmLiggghtsCommands: " << source.c_str() << ": runLiggghts (every coupling step)";
+    if (!write_)
+    {
+        Info<< endl;
+        return;
+    }
+    const dictionary props(dict.subOrEmptyDict("writeLiggghtsProps"));
+    for (const entry& e : props)
+    {
+        const word& key = e.keyword();
+        if (key != "writeLast" && key != "path" && key != "writeName" && key != "overwrite" && key != "verbose")
+        {
+            FatalIOErrorInFunction(props)
+                << "writeLiggghtsProps: unknown keyword " << key << "; valid: writeLast, path, writeName, overwrite,"
+                << " verbose" << exit(FatalIOError);
+        }
+    }
+    writeLast_ = props.lookupOrDefault<Switch>("writeLast", true);
+    overwrite_ = props.lookupOrDefault<Switch>("overwrite", true);
+    path_ = props.lookupOrDefault<fileName>("path", "../DEM");
+    name_ = props.lookupOrDefault<fileName>("writeName", "liggghts.restartCFDEM");
+    Info<< ", writeLiggghts: LIGGGHTS' restart " << (path_/name_).c_str() << (overwrite_ ? "" : "_<time>")
+        << (writeLast_ ? " at the end of the run" : " at every write time") << endl;
+}
+
+
+Foam::fileName Foam::cpmLiggghtsCommands::file(const Time& time) const
+{
+    fileName dir(path_);
+    dir.expand();
+    if (!dir.isAbsolute()) dir = time.rootPath()/time.globalCaseName()/dir;
+    return dir/(overwrite_ ? name_ : fileName(name_ + "_" + time.timeName()));
+}
+
+
+void Foam::cpmLiggghtsCommands::afterWrite(const Time& time, dataExchangeModel& exchange, bool end) const
+{
+    if (!write_ || (writeLast_ && !end)) return;
+    const fileName restart(file(time));
+    if (Pstream::master()) mkDir(restart.path());
+    exchange.writeRestart(restart);
+    Info<< "cpmLiggghtsCommands: writeLiggghts: " << restart.c_str() << " at t = " << time.timeName() << " s" << endl;
+}
