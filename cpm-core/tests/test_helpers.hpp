@@ -40,6 +40,18 @@ inline Vec3 uniformPoint(std::mt19937_64& rng, const Vec3& lo, const Vec3& hi) {
   return Vec3(lo[0] + u(rng) * (hi[0] - lo[0]), lo[1] + u(rng) * (hi[1] - lo[1]), lo[2] + u(rng) * (hi[2] - lo[2]));
 }
 
+// Every phase of a step up to the collision update, without forces: the
+// cell fields of the particles as they are (a test then calls
+// applyCollisions and reads the velocity changes).
+inline void stepUpToCollisions(Stepper& stepper, Particles& p) {
+  const ParticleForcing none{};
+  stepper.beginStep(p.view(), none);
+  stepper.kickBeforeStatistics(p.view(), none);
+  stepper.accumulate(p.view());
+  stepper.finalise();
+  stepper.kickAfterStatistics(p.view(), none);
+}
+
 inline Vec3 gridLo(const Grid& g) { return Vec3(g.lo(0), g.lo(1), g.lo(2)); }
 inline Vec3 gridHi(const Grid& g) { return Vec3(g.hi(0), g.hi(1), g.hi(2)); }
 

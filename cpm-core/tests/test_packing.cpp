@@ -35,6 +35,17 @@ struct Lump {
   }
 };
 
+// The solve without the mean-flux limit: the relaxation alone.
+ImplicitPackingReport solveUnlimited(ImplicitPacking& solver, const Lump& lump, FaceVectorField& u) {
+  return solver.solve(lump.eps.data(), lump.derivative.data(), lump.density.data(), lump.velocity.data(), kDt, u);
+}
+
+ImplicitPackingOptions unlimited() {
+  ImplicitPackingOptions options;
+  options.limitByMeanFlux = false;
+  return options;
+}
+
 // eps_s - dt div(alpha*_f u_f), the solids fraction the face velocities leave behind.
 std::vector<double> transported(const Grid& g, const std::vector<double>& eps, const std::vector<double>& alpha,
                                 const FaceVectorField& u) {
@@ -58,12 +69,9 @@ std::vector<double> transported(const Grid& g, const std::vector<double>& eps, c
 
 TEST(ImplicitPacking, TheFaceVelocitiesTransportExactlyTheRelaxedFraction) {
   Lump lump(0.639);
-  ImplicitPackingOptions options;
-  options.limitByMeanFlux = false;
-  ImplicitPacking solver(lump.grid, options);
+  ImplicitPacking solver(lump.grid, unlimited());
   FaceVectorField u;
-  const ImplicitPackingReport report =
-      solver.solve(lump.eps.data(), lump.derivative.data(), lump.density.data(), lump.velocity.data(), kDt, u);
+  const ImplicitPackingReport report = solveUnlimited(solver, lump, u);
   EXPECT_LT(report.relativeResidual, 1e-9);
   const std::vector<double>& alpha = solver.relaxedFraction();
   const std::vector<double> moved = transported(lump.grid, lump.eps, alpha, u);
@@ -75,11 +83,9 @@ TEST(ImplicitPacking, TheFaceVelocitiesTransportExactlyTheRelaxedFraction) {
 
 TEST(ImplicitPacking, OverPackingRelaxesDownItsGradient) {
   Lump lump(0.639);
-  ImplicitPackingOptions options;
-  options.limitByMeanFlux = false;
-  ImplicitPacking solver(lump.grid, options);
+  ImplicitPacking solver(lump.grid, unlimited());
   FaceVectorField u;
-  solver.solve(lump.eps.data(), lump.derivative.data(), lump.density.data(), lump.velocity.data(), kDt, u);
+  solveUnlimited(solver, lump, u);
   const std::vector<double>& alpha = solver.relaxedFraction();
   const Grid& g = lump.grid;
   EXPECT_LT(alpha[g.index(1, 7, 12)], 0.639 - 1e-3);   // the block loses solids ...
@@ -115,10 +121,8 @@ TEST(ImplicitPacking, TheMeanFluxLimitAddsOnlyWhatTheMeanMotionDoesNot) {
   Lump lump(0.639);
   const Grid& g = lump.grid;
   FaceVectorField free, limited;
-  ImplicitPackingOptions options;
-  options.limitByMeanFlux = false;
-  ImplicitPacking(g, options).solve(lump.eps.data(), lump.derivative.data(), lump.density.data(),
-                                     lump.velocity.data(), kDt, free);
+  ImplicitPacking solver(g, unlimited());
+  solveUnlimited(solver, lump, free);
   const std::size_t top = g.faceIndex(2, 1, 7, 14), bottom = g.faceIndex(2, 1, 7, 10);
   const double up = free.component[2][top];
   ASSERT_GT(up, 0.0);
@@ -146,12 +150,7 @@ TEST(ImplicitPacking, TheStepperGivesEachParticleTheInterpolatedFaceVelocity) {
   options.collision.packing = PackingCorrection::Implicit;
   options.collision.viscousPart = false;
   Stepper stepper(g, options);
-  const ParticleForcing noForce{};
-  stepper.beginStep(p.view(), noForce);
-  stepper.kickBeforeStatistics(p.view(), noForce);
-  stepper.accumulate(p.view());
-  stepper.finalise();
-  stepper.kickAfterStatistics(p.view(), noForce);
+  test::stepUpToCollisions(stepper, p);
   ASSERT_GT(stepper.cells().epsS[g.index(1, 1, 1)], 0.64);
   const std::vector<Vec3> before = [&] {
     std::vector<Vec3> v;

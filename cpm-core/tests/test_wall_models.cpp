@@ -323,12 +323,7 @@ TEST(WallGradient, AParticleFallingIntoAPileOnTheFloorIsPushedBack) {
     options.wallGradient = wallGradient;
     options.collision.viscousPart = false;
     Stepper stepper(g, options);
-    const ParticleForcing none{};
-    stepper.beginStep(p.view(), none);
-    stepper.kickBeforeStatistics(p.view(), none);
-    stepper.accumulate(p.view());
-    stepper.finalise();
-    stepper.kickAfterStatistics(p.view(), none);
+    test::stepUpToCollisions(stepper, p);
     EXPECT_GT(stepper.cells().epsS[g.index(1, 1, 0)], 0.5);
     stepper.applyCollisions(p.view());   // no walls: the push alone
     double push = 0.0;   // of the particles within 2.5 mm of the floor, a quarter of the cell
