@@ -16,8 +16,8 @@ expect two_drag_laws "forceModels: two drag laws, GidaspowDrag and KochHillDrag"
   "edit=$props:\$a forceModels (GidaspowDrag KochHillDrag);"
 expect drag_disagrees "dragModel GidaspowDrag and forceModels' KochHillDrag disagree" -- \
   "edit=$props:\$a forceModels (KochHillDrag gradPForce);"
-expect archimedes_without_g "forceModels Archimedes needs the gravity constant/g" -- \
-  "edit=$props:\$a forceModels (GidaspowDrag gradPForce Archimedes);"
+expect archimedes_without_g "forceModels Archimedes needs the gravity constant/gravity" -- \
+  "edit=$props:\$a forceModels (GidaspowDrag gradPForce Archimedes); ArchimedesProps { gravityFieldName \"gravity\"; }"
 expect archimedes_ib "forceModels: ArchimedesIB is the immersed-boundary solvers' buoyancy" -- \
   "edit=$props:\$a forceModels (GidaspowDrag ArchimedesIB);"
 expect field_store_unknown "fieldStoreProps: vectorFieldNames Uf: cpmFoam has no field Uf" -- \
