@@ -10,7 +10,12 @@
 #    `processors 1 2 1`), reading regex-keyed Props, 0/rho, a force list
 #    with Archimedes and fieldStore, and constant/liggghtsCommands;
 # 3. LIGGGHTS' log is where the script's `log` sends it, and writeLiggghts
-#    has written DEM/post/restart/liggghts.restartCFDEM at the end.
+#    has written DEM/post/restart/liggghts.restartCFDEM at the end;
+# 4. CFDEM's way to go on: a second run, started by hand as CFDEM's users
+#    do (mpirun ... cpmFoam -parallel on the same processor folders), with
+#    controlDict's startTime at the first run's end and a script that
+#    reads writeLiggghts' file, runs from 0.4 s to 0.5 s with every
+#    particle, LIGGGHTS' step count going on from the first run's.
 set -euo pipefail
 bin=$(cd "$1" && pwd); work=$2; np=${3:-2}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -40,4 +45,23 @@ check "the run's end" grep -q "^End" log.cpmFoam
 check "LIGGGHTS' log where the script sends it" grep -q "^ *Step *Atoms" ../DEM/log.liggghts
 check "writeLiggghts said" grep -q "writeLiggghts: .*DEM/post/restart/liggghts.restartCFDEM at t = 0.4 s" log.cpmFoam
 check "writeLiggghts' file" test -s ../DEM/post/restart/liggghts.restartCFDEM
+[ "$failed" = 0 ] || exit 1
+
+last_step=$(awk '/^ *Step *Atoms/{table=1; next} table && $1 ~ /^[0-9]+$/{step=$1} /^Loop time/{table=0} END{print step}' ../DEM/log.liggghts)
+mv log.cpmFoam log.cpmFoam.first; mv ../DEM/log.liggghts ../DEM/log.liggghts.first
+sed 's|^read_restart .*|read_restart    ../DEM/post/restart/liggghts.restartCFDEM|' ../DEM/in.liggghts_run > ../DEM/in.liggghts_resume
+sed -i 's|liggghtsPath .*|liggghtsPath "../DEM/in.liggghts_resume";|' constant/couplingProperties
+foamDictionary -entry startTime -set 0.4 system/controlDict > /dev/null
+foamDictionary -entry endTime -set 0.5 system/controlDict > /dev/null
+if [ "$np" -gt 1 ]; then
+  mpirun -np "$np" --oversubscribe -x WM_PROJECT_DIR cpmFoam -parallel > log.cpmFoam 2>&1 || failed=1
+else
+  cpmFoam > log.cpmFoam 2>&1 || failed=1
+fi
+[ "$failed" = 0 ] || { echo "FAILED: the second run"; tail -n 30 log.cpmFoam; exit 1; }
+check "the second run reads writeLiggghts' file" grep -q "running .*in.liggghts_resume" log.cpmFoam
+check "the second run ends at 0.5 s" grep -q "cpmFoam: t = 0.5 s, 100 coupling steps" log.cpmFoam
+check "every particle goes on" grep -q "particles 1000 (lost 0, outside the mesh 0)" log.cpmFoam
+first_step=$(awk '/^ *Step *Atoms/{getline; print $1; exit}' ../DEM/log.liggghts)
+check "LIGGGHTS' steps go on from $last_step (the second run starts at $first_step)" test "${first_step:-0}" -ge "${last_step:-1}"
 exit $failed

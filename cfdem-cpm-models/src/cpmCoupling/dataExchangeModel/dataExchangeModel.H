@@ -88,6 +88,11 @@ public:
     //- At the end of the coupled run (the particle code's final output)
     virtual void finish() {}
 
+    //- Whether the particle script reads cpmFoam's restart file when it
+    //  resumes (it names ${cpm_restart_file}); a CFDEM script that reads
+    //  its own restart (writeLiggghts' file) does not
+    virtual bool scriptReadsRestartPair() const { return true; }
+
     //- The local atoms and the coupling arrays (re-read after each run:
     //  atoms migrate between ranks)
     virtual localParticles particles() = 0;

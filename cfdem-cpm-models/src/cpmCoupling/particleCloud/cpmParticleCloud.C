@@ -131,7 +131,16 @@ Foam::cpmParticleCloud::cpmParticleCloud
     }
     initialParticles_ = exchange_->totalParticles();
     restart_.checkOutput(mesh.time(), initialParticles_, returnReduce(double(mesh.nCells()), sumOp<double>()));
-    if (restart_.resuming())
+    if (restart_.resuming() && !exchange_->scriptReadsRestartPair())
+    {
+        // CFDEM's way to go on: the script reads its own restart (writeLiggghts'
+        // file) and may run steps of its own (its final `run 1`)
+        Info<< "cpmParticleCloud: starting at t = " << mesh.time().timeName() << " s with the script's own "
+            << initialParticles_ << " particles at step " << exchange_->particleStep() << " (it does not read"
+            << " ${cpm_restart_file}; cpmFoam's restart pair there, " << restart_.particles() << " at step "
+            << restart_.particleStep() << ", is not used: docs/cpmFoam.md, \"Restart\")" << endl;
+    }
+    else if (restart_.resuming())
     {
         const fileName file(restart_.particleFile(mesh.time()));
         if (exchange_->particleStep() != restart_.particleStep() || initialParticles_ != restart_.particles())

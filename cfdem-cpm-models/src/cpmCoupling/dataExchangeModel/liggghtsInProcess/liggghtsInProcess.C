@@ -32,6 +32,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "lammps.h"
@@ -144,6 +145,7 @@ class liggghtsInProcess : public dataExchangeModel
 {
     LAMMPS_NS::LAMMPS* lmp_;
     bool firstRun_;
+    bool readsRestartPair_ = false;   // the script (or a file it includes) names ${cpm_restart_file}
     bool started_ = false;        // a first run has happened
     bool quietSetup_ = false;     // the next first run prints no set-up rows (resume, after a restart write)
     bool printHeader_ = true;     // ... and a thermo header before its rows (not after a restart write)
@@ -242,10 +244,35 @@ public:
         Info<< "LIGGGHTS in-process: running " << script.c_str();
         if (resume) Info<< " to resume from " << restartFile.c_str();
         Info<< " (log: log.liggghts)" << endl;
+        readsRestartPair_ = namesRestartFile(script, script.path());
         const InLiggghts guard;
         lmp_->input->file(script.c_str());
         checkProcessorGrid(grid);
     }
+
+    //- Whether the script or a file it includes (relative to the case's
+    //  CFD/, where LIGGGHTS runs, or to the script's folder) names
+    //  cpm_restart_file (docs/cpmFoam.md, "Restart")
+    static bool namesRestartFile(const fileName& script, const fileName& scriptDir, int depth = 0)
+    {
+        std::ifstream in(script);
+        std::string line;
+        while (std::getline(in, line))
+        {
+            const std::string code(line.substr(0, line.find('#')));
+            if (code.find("cpm_restart_file") != std::string::npos) return true;
+            std::istringstream words(code);
+            std::string command, file;
+            if (!(words >> command >> file) || command != "include" || depth > 8) continue;
+            for (const fileName& candidate : {fileName(cwd()/file), fileName(scriptDir/file)})
+            {
+                if (isFile(candidate) && namesRestartFile(candidate, scriptDir, depth + 1)) return true;
+            }
+        }
+        return false;
+    }
+
+    bool scriptReadsRestartPair() const override { return readsRestartPair_; }
 
     //- system/decomposeParDict's simple n (a b c) as LIGGGHTS' processors
     //  arguments; '*' where the method is another (or the run is serial)
