@@ -131,10 +131,14 @@ Foam::cpmParticleCloud::cpmParticleCloud
     }
     initialParticles_ = exchange_->totalParticles();
     restart_.checkOutput(mesh.time(), initialParticles_, returnReduce(double(mesh.nCells()), sumOp<double>()));
-    if (restart_.resuming() && !exchange_->scriptReadsRestartPair())
+    const bool ownRestart =   // CFDEM's way to go on: the script read its own restart
+        restart_.resuming() && !exchange_->scriptReadsRestartPair()
+     && exchange_->particleStep() >= restart_.particleStep() && initialParticles_ == restart_.particles();
+    if (ownRestart)
     {
-        // CFDEM's way to go on: the script reads its own restart (writeLiggghts'
-        // file) and may run steps of its own (its final `run 1`)
+        // (writeLiggghts' file, at least as new as the pair) and may run steps of
+        // its own (its final `run 1`); one that created its particles, or read an
+        // older state, is stopped below
         Info<< "cpmParticleCloud: starting at t = " << mesh.time().timeName() << " s with the script's own "
             << initialParticles_ << " particles at step " << exchange_->particleStep() << " (it does not read"
             << " ${cpm_restart_file}; cpmFoam's restart pair there, " << restart_.particles() << " at step "

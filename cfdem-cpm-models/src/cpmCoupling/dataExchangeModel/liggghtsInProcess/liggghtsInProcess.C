@@ -48,6 +48,7 @@
 #include "update.h"
 #include "fix.h"
 #include "fix_cpm.h"
+#include "group.h"
 
 namespace
 {
@@ -183,6 +184,16 @@ class liggghtsInProcess : public dataExchangeModel
             lmp_->modify->find_fix_property(name, "property/atom", kind, 0, 0, "cpmFoam", false);
         if (!f)
         {
+            for (int i = 0; i < lmp_->modify->nfix; ++i)
+            {
+                const LAMMPS_NS::Fix* fix = lmp_->modify->fix[i];
+                if (std::string(fix->style) != "couple/cfd/force") continue;
+                FatalErrorInFunction
+                    << "the LIGGGHTS script's 'fix " << fix->id << " " << lmp_->group->names[fix->igroup] << " couple/cfd/force' is"
+                    << " CFDEM's explicit drag coupling (no per-atom " << kind << " '" << name << "'); cpmFoam"
+                    << " couples the drag implicitly: write 'fix " << fix->id << " all couple/cfd/force/implicit'"
+                    << " instead (docs/cfdem-keywords.md)" << exit(FatalError);
+            }
             FatalErrorInFunction
                 << "the LIGGGHTS script defines no per-atom " << kind << " '" << name
                 << "': in a CPM script 'fix ... cpm ... gas coupled' creates it, in a DEM script"
