@@ -397,6 +397,9 @@ if(TARGET cpmFoam)
   restart_test(coupled_restart_cpm_stop_np2 2 fluidizedBed stop 0.04 25 11664 --identical)
   restart_test(coupled_restart_cpm_term_np2 2 fluidizedBed term 0.06 25 11664)
   restart_test(coupled_restart_dem_stop 1 fluidizedBedCoarse stop 0.04 500 1620 --identical -- mode=dem)
+  # (issue 23) an inlet velocity that is a table in time: the resumed clock is the stopped run's to the bit
+  restart_test(coupled_restart_cpm_inlet_table 1 fluidizedBed stop 0.04 25 11664 --identical --
+    "edit=CFD/0/U:s|^    inlet .*|    inlet { type uniformFixedValue$<SEMICOLON> uniformValue table ((0 (0 0 0.9)) (1 (0 0 1.3)))$<SEMICOLON> }|")
   add_test(NAME coupled_error_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/resume-errors.sh ${PROJECT_BINARY_DIR}/bin ${TEST_WORK}/coupled_error_resume)
   set_tests_properties(coupled_error_resume PROPERTIES LABELS "integration;errors" TIMEOUT 300)

@@ -108,6 +108,15 @@ Foam::cpmRestart::cpmRestart(const Time& runTime, const dictionary& couplingDict
     particleStep_ = std::int64_t(d.get<scalar>("particleStep"));
     particles_ = d.get<scalar>("particles");
     initialParticles_ = d.get<scalar>("initialParticles");
+    // The stopped run's clock, to the last bit: OpenFOAM starts the resumed
+    // one at the time folder's value (0.05), where the stopped one held the
+    // sum of its steps (0.050000000000000037), which a boundary condition
+    // that is a function of time would see. The time's name stays.
+    const scalar clock = d.get<scalar>("time");
+    if (clock != runTime.value() && mag(clock - runTime.value()) < 0.5*runTime.deltaTValue())
+    {
+        const_cast<Time&>(runTime).setTime(clock, runTime.timeIndex());
+    }
     if (!isFile(particleFile(runTime)))
     {
         FatalErrorInFunction
