@@ -50,6 +50,9 @@ expect drag_treat_explicit "GidaspowDragProps: treatForceExplicit true: cpmFoam 
   "edit=$props:\$a GidaspowDragProps { treatForceExplicit true; }"
 expect props_unknown_key "gradPForceProps: unknown keyword fluidDensity" -- \
   "edit=$props:s/^dragModel .*/forceModels (GidaspowDrag gradPForce); gradPForceProps { treatForceExplicit true; fluidDensity 1.2; }/"
+# issue 23: the gas density in both places, disagreeing
+expect two_densities "two gas densities: rho 1.2 in constant/transportProperties and 1000 in" -- \
+  "copy=cfdemTutorial/CFD/0/rho:CFD/0/rho"
 # issue 23: CFDEM's explicit drag coupling in the DEM script says what to write instead
 expect explicit_couple_fix "couple/cfd/force' is CFDEM's explicit drag coupling" -- mode=dem \
   "edit=DEM/in.liggghts_dem:s|couple/cfd/force/implicit|couple/cfd/force|"
