@@ -58,7 +58,7 @@ int main(int argc, char *argv[])
         cpmFaultReport::setPhase("the start-up (the LIGGGHTS script)");
         cpmParticleCloud cloud(mesh, couplingProperties, rho.value(), nu.value());
         const bool modelA = cloud.modelType() == cpmParticleCloud::ModelType::A;
-        const cpmLiggghtsCommands liggghtsCommands(runTime);   // CFDEM's constant/liggghtsCommands
+        cpmLiggghtsCommands liggghtsCommands(runTime);   // CFDEM's constant/liggghtsCommands
 
         cloud.initialise(voidfraction, Us, Ksl, KslUs);
         if (!sigStopAtWriteNow::active())

@@ -34,22 +34,36 @@ Foam::cpmLiggghtsCommands::cpmLiggghtsCommands(const Time& time)
         return;
     }
     const dictionary props(dict.subOrEmptyDict("writeLiggghtsProps"));
+    const wordList valid{"writeLastOnly", "writeEvery", "path", "writeName", "overwrite", "verbose"};
     for (const entry& e : props)
     {
         const word& key = e.keyword();
-        if (key != "writeLast" && key != "path" && key != "writeName" && key != "overwrite" && key != "verbose")
+        if (key == "writeLast")
         {
             FatalIOErrorInFunction(props)
-                << "writeLiggghtsProps: unknown keyword " << key << "; valid: writeLast, path, writeName, overwrite,"
-                << " verbose" << exit(FatalIOError);
+                << "writeLiggghtsProps: writeLast is CFDEM's old name, which CFDEM refuses too: use writeLastOnly"
+                << exit(FatalIOError);
+        }
+        if (!valid.found(key))
+        {
+            FatalIOErrorInFunction(props)
+                << "writeLiggghtsProps: unknown keyword " << key << "; valid: " << valid << exit(FatalIOError);
         }
     }
-    writeLast_ = props.lookupOrDefault<Switch>("writeLast", true);
-    overwrite_ = props.lookupOrDefault<Switch>("overwrite", true);
+    // CFDEM's defaults (its writeLiggghts.C, release 2025-07-03)
+    writeLastOnly_ = props.lookupOrDefault<Switch>("writeLastOnly", false);
+    writeEvery_ = props.lookupOrDefault<label>("writeEvery", 1);
+    overwrite_ = props.lookupOrDefault<Switch>("overwrite", false);
     path_ = props.lookupOrDefault<fileName>("path", "../DEM");
     name_ = props.lookupOrDefault<fileName>("writeName", "liggghts.restartCFDEM");
-    Info<< ", writeLiggghts: LIGGGHTS' restart " << (path_/name_).c_str() << (overwrite_ ? "" : "_<time>")
-        << (writeLast_ ? " at the end of the run" : " at every write time") << endl;
+    if (writeEvery_ < 1)
+    {
+        FatalIOErrorInFunction(props) << "writeLiggghtsProps: writeEvery must be 1 or more" << exit(FatalIOError);
+    }
+    Info<< ", writeLiggghts: LIGGGHTS' restart " << (path_/name_).c_str() << (overwrite_ ? "" : "_<time>");
+    if (writeLastOnly_) Info<< " at the end of the run" << endl;
+    else if (writeEvery_ > 1) Info<< " at every " << writeEvery_ << "th write time" << endl;
+    else Info<< " at every write time" << endl;
 }
 
 
@@ -62,9 +76,11 @@ Foam::fileName Foam::cpmLiggghtsCommands::file(const Time& time) const
 }
 
 
-void Foam::cpmLiggghtsCommands::afterWrite(const Time& time, dataExchangeModel& exchange, bool end) const
+void Foam::cpmLiggghtsCommands::afterWrite(const Time& time, dataExchangeModel& exchange, bool end)
 {
-    if (!write_ || (writeLast_ && !end)) return;
+    if (!write_) return;
+    if (writeLastOnly_ && !end) return;
+    if (!writeLastOnly_ && writes_++ % writeEvery_ != 0) return;   // every writeEvery-th write time, the first included
     const fileName restart(file(time));
     if (Pstream::master()) mkDir(restart.path());
     exchange.writeRestart(restart);
