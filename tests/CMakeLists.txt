@@ -83,6 +83,11 @@ set_tests_properties(liggghts_fix_cpm_mpi_stray_atoms PROPERTIES
   ENVIRONMENT "EXPECT=the halo follows")
 set_tests_properties(liggghts_fix_cpm_mpi_empty_ranks liggghts_fix_cpm_mpi_stray_atoms PROPERTIES
   LABELS integration PROCESSORS 2 TIMEOUT 300)
+# ... with the wall-layer gradient (issue 22), whose centre-of-mass offset
+# cancels digits: to round-off (1e-11; measured 1.8e-12) ...
+add_test(NAME liggghts_fix_cpm_mpi_wall_gradient
+  COMMAND ${AGREEMENT} ${TEST_WORK}/mpi_wall_gradient 10 1e-11 2:1x1x2 2:2x1x1 4:2x2x1 -- -var wall_gradient moment)
+set_tests_properties(liggghts_fix_cpm_mpi_wall_gradient PROPERTIES LABELS integration PROCESSORS 2 TIMEOUT 300)
 # ... and the global statistics within sampling noise after 1000 steps.
 add_test(NAME liggghts_fix_cpm_mpi_statistics
   COMMAND bash -c "bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi-agreement.sh ${LIGGGHTS_EXE} ${INPUTS}/in.mpi_bed \
