@@ -222,8 +222,8 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
         else if (name == "Archimedes")
         {
             stop(in, "forceModels: " + name + ": cpmFoam's Model B has no buoyancy force on the particles (in a"
-                 " gas-solid bed it is rho_f/rho_p of their weight); remove " + name + ", or use modelType A"
-                 " with gradPForce");
+                 " gas-solid bed it is rho_f/rho_p of their weight); remove " + name + ", or use modelType A,"
+                 " where Archimedes acts as in CFDEM");
         }
         else if (name == "noDrag")
         {
