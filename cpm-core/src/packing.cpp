@@ -39,6 +39,14 @@ ImplicitPacking::ImplicitPacking(const Grid& grid, const ImplicitPackingOptions&
   for (auto* v : {&cellCoefficient_, &diagonal_, &alpha_, &residual_, &preconditioned_, &direction_, &product_}) v->assign(n, 0.0);
 }
 
+std::size_t ImplicitPacking::bytes() const {
+  std::size_t total = 0;
+  for (const auto* v : {&cellCoefficient_, &diagonal_, &alpha_, &residual_, &preconditioned_, &direction_, &product_})
+    total += v->capacity() * sizeof(double);
+  for (const auto& face : coefficient_) total += face.capacity() * sizeof(double);
+  return total;
+}
+
 void ImplicitPacking::applyOperator(const double* x, double* out) const {
   for (std::size_t c = 0; c < grid_.numCells(); ++c) out[c] = x[c];
   for (int a = 0; a < 3; ++a) {

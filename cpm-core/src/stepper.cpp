@@ -50,7 +50,10 @@ std::size_t Stepper::cellBufferBytes() const {
                             &cells_.viscousForce})
     bytes += bytesOf(*field);
   bytes += bytesOf(packingFraction_) + bytesOf(stressDerivative_) + bytesOf(particleDensity_);
-  if (implicitPacking_) bytes += 9 * bytesOf(particleDensity_);   // the solver's 6 cell and 3 face arrays
+  if (implicitPacking_) {
+    bytes += implicitPacking_->bytes();
+    for (int a = 0; a < 3; ++a) bytes += bytesOf(packingVelocity_.component[a]);
+  }
   for (int a = 0; a < 3; ++a)
     bytes += bytesOf(pressureGradient_.component[a]) + bytesOf(epsGradient_.component[a]) +
              bytesOf(collisionFields_.face[a]);

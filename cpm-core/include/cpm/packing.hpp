@@ -61,6 +61,8 @@ class ImplicitPacking {
   // alpha* of the last solve (numCells values).
   const std::vector<double>& relaxedFraction() const { return alpha_; }
   const ImplicitPackingOptions& options() const { return options_; }
+  // Heap memory of the work arrays [bytes] (fix cpm's memory_usage()).
+  std::size_t bytes() const;
 
  private:
   void applyOperator(const double* x, double* out) const;   // (I + L) x
