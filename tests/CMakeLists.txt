@@ -193,6 +193,12 @@ add_test(NAME setup_coexists_with_paraview
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/coexists-with-paraview.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(setup_coexists_with_paraview PROPERTIES LABELS "integration;setup" TIMEOUT 120 SKIP_RETURN_CODE 77)
 
+# every file of the test cases and of cases/common is in git, not hidden by
+# .gitignore (a clean checkout, as CI's, has only those)
+add_test(NAME setup_case_files_tracked
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/case-files-tracked.sh)
+set_tests_properties(setup_case_files_tracked PROPERTIES LABELS "integration;setup" TIMEOUT 30 SKIP_RETURN_CODE 77)
+
 # ---- OpenFOAM application with LIGGGHTS in-process ------------------------
 if(TARGET cpmCouplingCheck)
   set(SMOKE_CASE "${PROJECT_SOURCE_DIR}/cases/smoke")
