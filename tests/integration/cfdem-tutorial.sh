@@ -45,6 +45,28 @@ check "the run's end" grep -q "^End" log.cpmFoam
 check "LIGGGHTS' log where the script sends it" grep -q "^ *Step *Atoms" ../DEM/log.liggghts
 check "writeLiggghts said" grep -q "writeLiggghts: .*DEM/post/restart/liggghts.restartCFDEM at t = 0.4 s" log.cpmFoam
 check "writeLiggghts' file" test -s ../DEM/post/restart/liggghts.restartCFDEM
+
+# Archimedes with CFDEM's meaning (issue 23, point 4): the water-fluidised
+# bed's pressure drop (patch values, the mean over 0.1-0.4 s, once the bed
+# has lifted) is its buoyant weight over the area, N pi/6 d^3 (rho_p - rho_f)
+# |g| / A, each number from the case's own files. Without Archimedes it
+# would be the full weight (+67%); buoyancy counted twice, (rho_p - 2 rho_f),
+# gives -67%. The mean is a momentum balance, so its spread is small even
+# where single samples are not (about 2% between windows).
+read -r n_particles < <(sed -n 's/.*particles \([0-9]*\) (lost.*/\1/p' log.cpmFoam | tail -n 1)
+read -r diameter rho_p < <(awk '$1 == "set" && $2 == "atom" {for (i = 3; i < NF; i++) {if ($i == "diameter") d = $(i+1); if ($i == "density") r = $(i+1)}} END {print d, r}' ../DEM/in.liggghts_init)
+read -r area < <(awk '$1 == "region" && $3 == "block" {print ($5 - $4)*($7 - $6)}' ../DEM/in.liggghts_init | head -n 1)
+read -r gravity < <(sed -n 's/^ *value *( *\([^ ]*\) *\([^ ]*\) *\([^ )]*\) *);.*/\1 \2 \3/p' constant/g | awk '{print sqrt($1*$1 + $2*$2 + $3*$3)}')
+read -r rho_f < <(sed -n 's/.*Gas density rho \([0-9.e+-]*\) kg.*/\1/p' log.cpmFoam | head -n 1)
+dp_check() {   # the mean over (0.1, 0.4] s within 10% of the buoyant weight over the area
+  awk -v n="$n_particles" -v d="$diameter" -v rp="$rho_p" -v rf="$rho_f" -v g="$gravity" -v a="$area" '
+    BEGIN {w = n*3.14159265358979/6*d*d*d*(rp - rf)*g/a}
+    $1 !~ /^#/ && $1 + 0 > 0.1 && $1 + 0 <= 0.4 + 1e-9 {s += $3; k++}
+    END {m = s/k; printf "pressure drop %.1f Pa over (0.1, 0.4] s (%d samples, patch values), buoyant weight over the area %.1f Pa (%+.1f%%)\n", m, k, w, 100*(m/w - 1)
+         exit !(k > 100 && m > 0.9*w && m < 1.1*w)}' postProcessing/pressureDrop.dat
+}
+check "the fluidised bed's pressure drop is its buoyant weight over the area" dp_check
+dp_check || true
 [ "$failed" = 0 ] || exit 1
 
 last_step=$(awk '/^ *Step *Atoms/{table=1; next} table && $1 ~ /^[0-9]+$/{step=$1} /^Loop time/{table=0} END{print step}' ../DEM/log.liggghts)
