@@ -117,6 +117,24 @@ void checkProps(const dictionary& props, const word& model, const wordList& own)
     }
 }
 
+// CFDEM's force switches are false where a Props omits them (its
+// forceSubModel); where that default is not what cpmFoam does, the log says so
+// (docs/cfdem-keywords.md, "Props of a selected model")
+void logSwitchDefaults(const dictionary& props, const word& model, const bool isDrag)
+{
+    if (!props.found("interpolation"))
+    {
+        Info<< "cpmCouplingSettings: " << model << "Props has no interpolation: CFDEM's default false takes the"
+            << " particle's cell value; cpmFoam interpolates the gas fields trilinearly to the particles" << endl;
+    }
+    if (isDrag && !props.found("implForceDEM"))
+    {
+        Info<< "cpmCouplingSettings: " << model << "Props has no implForceDEM: CFDEM's default false holds the drag"
+            << " force fixed over the coupling interval; cpmFoam's drag is implicit in the particle step"
+            << " (couple/cfd/force/implicit, or fix cpm)" << endl;
+    }
+}
+
 // gradPForceProps, viscForceProps: CFDEM's switches of the explicit forces
 // that say what cpmFoam does; the rest as any selected model's Props
 void checkExplicitForceProps(const dictionary& props, const word& force)
@@ -248,7 +266,11 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
     for (const word& f : explicitForces)
     {
         if (f == "Archimedes") checkArchimedesProps(in.subOrEmptyDict("ArchimedesProps"));
-        else checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
+        else
+        {
+            checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
+            logSwitchDefaults(in.subOrEmptyDict(f + "Props"), f, false);
+        }
     }
     Info<< "cpmCouplingSettings: forceModels: dragModel " << drag << ", explicit forces "
         << (explicitForces.empty() ? std::string("none") : joined(explicitForces)).c_str() << endl;
@@ -448,6 +470,7 @@ Foam::dictionary Foam::cpmCouplingSettings::read(const dictionary& couplingPrope
     translateSameAsCfdem(in, out);
     const word drag(out.lookupOrDefault<word>("dragModel", "GidaspowDrag"));
     checkProps(in.subOrEmptyDict(drag + "Props"), drag, wordList{"gidaspowSwitch", "wenYuReSwitch"});
+    if (in.found("forceModels")) logSwitchDefaults(in.subOrEmptyDict(drag + "Props"), drag, true);
     const wordList forces(out.get<wordList>("explicitForces"));
     for (const word& f : forces)
     {
