@@ -17,6 +17,8 @@
 # runs (a thermo column of no variable, at the first run's set-up), and one
 # that the script's `log` command sends elsewhere (CFDEM's
 # `log ../DEM/log.liggghts`);
+# an error in a coupling step that runs with LIGGGHTS' output muted (the
+# first after a write time), and a LIGGGHTS log that cannot be opened;
 # 5. an output folder that cannot be written (CFD/restart is a file);
 # 6. a disk without room for the run's writes.
 set -uo pipefail
@@ -46,6 +48,21 @@ expect error_in_other_log "LIGGGHTS stopped the run: ERROR: Unknown command: not
   mode=dem "edit=DEM/in.liggghts_dem:1i log ../DEM/log.liggghts" "edit=DEM/in.liggghts_dem:\$a not_a_command"
 grep -q "also in .*/DEM/log.liggghts" "$work/error_in_other_log/CFD/log.cpmFoam" \
   || { echo "FAILED error_in_other_log: the log it is in is not named"; failed=1; }
+# an error in a coupling step whose LIGGGHTS output is muted (the first
+# after a write time: a division by 0 at step 105, after the restart pair
+# of t = 0.005 s at step 100) reaches the output and LIGGGHTS' log
+expect error_after_write "LIGGGHTS stopped the run: ERROR: Divide by 0 in variable formula" -- \
+  mode=dem "edit=CFD/system/controlDict:s|^writeInterval .*|writeInterval 0.005;|" \
+  'edit=DEM/in.liggghts_dem:$a variable bad equal 1/(step-105)' \
+  'edit=DEM/in.liggghts_dem:$a fix pr all print 1 "${bad}" screen no'
+grep -q "also in .*/CFD/log.liggghts" "$work/error_after_write/CFD/log.cpmFoam" \
+  || { echo "FAILED error_after_write: the log it is in is not named"; failed=1; }
+grep -q "^ERROR: Divide by 0 in variable formula" "$work/error_after_write/CFD/log.liggghts" \
+  || { echo "FAILED error_after_write: LIGGGHTS' log lacks the ERROR line"; failed=1; }
+ls "$work"/error_after_write/CFD/restart/*.complete > /dev/null 2>&1 \
+  || { echo "FAILED error_after_write: no restart pair before the error (the step was not a muted one)"; failed=1; }
+# LIGGGHTS opens its log before it has a screen: a log it cannot open
+expect log_not_openable "LIGGGHTS cannot open its log" -- mode=dem mkdir=CFD/log.liggghts
 expect unwritable_folder "cannot write in" -- touch=CFD/restart
 expect disk_full "MB free, and this run writes about" CFDCPM_TEST_FREE_BYTES=1000 --
 exit $failed

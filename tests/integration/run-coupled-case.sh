@@ -6,7 +6,8 @@
 # (liggghtsScript in couplingProperties), mode=cpm|dem the particle mode,
 # modelType=A|B the model, endTime=T the end time, and edit=FILE:SED applies
 # `sed -i SED FILE` (FILE relative to the case folder), for bad-input tests,
-# and touch=FILE makes an empty file there (a file where a folder should be);
+# and touch=FILE makes an empty file there (a file where a folder should be),
+# mkdir=DIR a folder (a folder where a file should be);
 # copy=FROM:TO copies cases/tests/FROM to TO in the case;
 # decompose=SPEC is run-app.sh's --decompose (simple:AxBxC or scotch).
 # NP > 1 decomposes the mesh (decomposeParDict's numberOfSubdomains is set
@@ -30,6 +31,7 @@ for kv in "$@"; do
             fi ;;
     edit) ( cd .. && sed -i "${value#*:}" "${value%%:*}" ) ;;
     touch) ( cd .. && touch "$value" ) ;;
+    mkdir) ( cd .. && mkdir -p "$value" ) ;;
     copy) cp "$src/../${value%%:*}" "../${value#*:}" ;;
     decompose) decompose=(--decompose "$value") ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;

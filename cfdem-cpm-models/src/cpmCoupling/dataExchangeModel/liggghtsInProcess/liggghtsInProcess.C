@@ -30,7 +30,9 @@
 #include <unistd.h>
 #include <array>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -61,6 +63,7 @@ namespace
 // process ends right after, with the log file that also holds it. The
 // exit handler covers an exit from inside LIGGGHTS without an ERROR line.
 LAMMPS_NS::LAMMPS* reportingLiggghts = nullptr;
+FILE* mutedLogfile = nullptr;   // LIGGGHTS' log while quietly() keeps it from LIGGGHTS
 std::string screenLine;
 bool errorRepeated = false;
 bool insideLiggghts = false;
@@ -71,11 +74,20 @@ struct InLiggghts
     ~InLiggghts() { insideLiggghts = false; }
 };
 
-// The path of LIGGGHTS' open log file (wherever the script's `log` sent it)
+// The log file LIGGGHTS writes to (wherever the script's `log` sent it),
+// or the one quietly() has muted
+FILE* liggghtsLog()
+{
+    if (!reportingLiggghts) return nullptr;
+    return reportingLiggghts->logfile ? reportingLiggghts->logfile : mutedLogfile;
+}
+
+// The path of that log file
 std::string liggghtsLogPath()
 {
-    if (!reportingLiggghts || !reportingLiggghts->logfile) return "";
-    const std::string link("/proc/self/fd/" + std::to_string(fileno(reportingLiggghts->logfile)));
+    FILE* const log = liggghtsLog();
+    if (!log) return "";
+    const std::string link("/proc/self/fd/" + std::to_string(fileno(log)));
     char target[4096];
     const ssize_t n = readlink(link.c_str(), target, sizeof(target) - 1);
     return n > 0 ? std::string(target, std::size_t(n)) : std::string();
@@ -85,6 +97,12 @@ void reportLine(const std::string& line)
 {
     if (line.compare(0, 5, "ERROR") != 0) return;
     const bool inLog = line.compare(0, 6, "ERROR:") == 0;   // Error::all also writes the log
+    if (inLog && mutedLogfile && !reportingLiggghts->logfile)
+    {
+        // muted by quietly(): the log gets the line that Error::all could not write
+        std::fprintf(mutedLogfile, "%s\n", line.c_str());
+        std::fflush(mutedLogfile);
+    }
     const std::string log(inLog ? liggghtsLogPath() : std::string());
     const std::string where
     (
@@ -151,17 +169,33 @@ class liggghtsInProcess : public dataExchangeModel
     bool quietSetup_ = false;     // the next first run prints no set-up rows (resume, after a restart write)
     bool printHeader_ = true;     // ... and a thermo header before its rows (not after a restart write)
 
-    //- Calls what() with LIGGGHTS' screen and log muted
+    //- LIGGGHTS opens its log before it has a screen (-screen none), so a
+    //  log it cannot open would abort the run with no text: say it here
+    static void checkLogWritable(const char* log)
+    {
+        if (!Pstream::master()) return;
+        FILE* const probe = std::fopen(log, "a");
+        if (!probe)
+        {
+            const int why = errno;
+            FatalErrorInFunction
+                << "LIGGGHTS cannot open its log " << cwd()/log << ": " << std::strerror(why) << exit(FatalError);
+        }
+        std::fclose(probe);
+    }
+
+    //- Calls what() with LIGGGHTS' log muted. Its screen is errorScreen
+    //  anyway, which passes on only ERROR lines, so an error inside what()
+    //  still reaches cpmFoam's output, and the muted log (reportLine)
     template<class What>
     void quietly(const What& what)
     {
-        FILE* const screen = lmp_->screen;
         FILE* const logfile = lmp_->logfile;
-        lmp_->screen = nullptr;
+        mutedLogfile = logfile;
         lmp_->logfile = nullptr;
         what();
-        lmp_->screen = screen;
         lmp_->logfile = logfile;
+        mutedLogfile = nullptr;
     }
 
     //- The thermo row of this step, unless the log has it
@@ -242,6 +276,7 @@ public:
             "-var", "cpm_px", grid[0].c_str(), "-var", "cpm_py", grid[1].c_str(), "-var", "cpm_pz", grid[2].c_str()
         };
         int argc = sizeof(args)/sizeof(args[0]);
+        if (!resume) checkLogWritable("log.liggghts");
         lmp_ = new LAMMPS_NS::LAMMPS(argc, const_cast<char**>(args), MPI_COMM_WORLD);
         lmp_->screen = errorScreen();   // its errors reach cpmFoam's output (above)
         reportingLiggghts = lmp_;
