@@ -40,9 +40,9 @@ check "Archimedes on the particles" grep -q "Archimedes: -rho_f V_i g = V_i (-0 
 check "fieldStore said" grep -q "forceModels fieldStore: no fields named" log.cpmFoam
 check "debug said" grep -q "debug false: cpmFoam has no debug output" log.cpmFoam
 check "the explicit forces" grep -q "explicit forces gradPForce, viscForce, Archimedes" log.cpmFoam
-check "CFDEM's implForceDEM default said" grep -q "KochHillDragProps has no implForceDEM: CFDEM's default false" log.cpmFoam
-check "CFDEM's interpolation default said" grep -q "gradPForceProps has no interpolation: CFDEM's default false" log.cpmFoam
-check "no interpolation line where the Props give it" bash -c '! grep -q "KochHillDragProps has no interpolation" log.cpmFoam'
+check "CFDEM's interpolation default said" grep -q "gradPForceProps: interpolation not given (CFDEM's default false)" log.cpmFoam
+check "no interpolation line where the Props give it" bash -c '! grep -q "KochHillDragProps: interpolation" log.cpmFoam'
+check "KochHill's floor of an interpolated voidfraction, as CFDEM's" grep -q "KochHillDragProps interpolation true: the drag clamps eps_f at 0.4" log.cpmFoam
 check "the regex-keyed twoWayMPIProps" grep -q 'script "../DEM/in.liggghts_run"' log.cpmFoam
 check "the run's end" grep -q "^End" log.cpmFoam
 check "LIGGGHTS' log where the script sends it" grep -q "^ *Step *Atoms" ../DEM/log.liggghts

@@ -5,6 +5,7 @@
 # 2. a start time whose pair has no .complete marker (half written);
 # 3. resume-case.sh on a case with no complete pair;
 # 4. run-app.sh --resume on another rank count than the stopped run's;
+# 5. a script that reads the restart and then runs a step of its own;
 # and a resume from an older pair removes the newer ones.
 set -uo pipefail
 bin=$(cd "$1" && pwd); work=$2
@@ -38,6 +39,19 @@ if [ -e "$work/older/CFD/restart/0.002.complete" ] || ! grep -q "later than the 
 else
   echo "ok older_pair"
 fi
+
+# a script that reads the pair and then runs a step of its own (CFDEM's
+# final `run 1`), DEM mode: the stop says so, and what to change
+bash "$here/run-coupled-case.sh" "$bin" "$cases/settling" "$work/runs_after_read" 1 endTime=0.001 mode=dem \
+  "edit=CFD/system/controlDict:s/^writeInterval .*/writeInterval 0.001;/" \
+  'edit=DEM/in.setup:/^region/i if "${cpm_resume} > 0" then "jump SELF resume"' \
+  'edit=DEM/in.setup:/^set /a jump SELF created\nlabel resume\nread_restart ${cpm_restart_file}\nlabel created' \
+  > "$work/runs_after_read.out" 2>&1 || { tail -n 20 "$work/runs_after_read.out"; exit 1; }
+( cd "$work/runs_after_read/CFD" && echo "run 1" >> ../DEM/in.liggghts_dem \
+  && sed -i 's/^endTime .*/endTime 0.002;/' system/controlDict )
+expect script_runs_after_read "and then ran 1 step(s) of its own before the coupling" \
+  bash -c "cd '$work/runs_after_read/CFD' && bash '$common/resume-case.sh' . && bash '$common/run-app.sh' --resume 1 cpmFoam; \
+           rc=\$?; cat log.cpmFoam; exit \$rc"
 
 expect script_ignores_restart "must read" \
   bash -c "bash '$common/resume-case.sh' . && sed -i 's/^endTime .*/endTime 0.003;/' system/controlDict \

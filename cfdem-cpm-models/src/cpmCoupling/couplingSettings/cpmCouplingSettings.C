@@ -86,9 +86,7 @@ void checkProps(const dictionary& props, const word& model, const wordList& own)
         if (known || key == "verbose") continue;
         if (key == "interpolation")
         {
-            if (!props.get<bool>(key))
-                stop(props, model + "Props: interpolation false: cpmFoam always interpolates the gas fields to"
-                     " the particles trilinearly (remove the entry)");
+            props.get<bool>(key);   // either value: the log says what cpmFoam does (logInterpolationDefault)
             continue;
         }
         if (key == "implForceDEM")
@@ -117,22 +115,16 @@ void checkProps(const dictionary& props, const word& model, const wordList& own)
     }
 }
 
-// CFDEM's force switches are false where a Props omits them (its
-// forceSubModel); where that default is not what cpmFoam does, the log says so
-// (docs/cfdem-keywords.md, "Props of a selected model")
-void logSwitchDefaults(const dictionary& props, const word& model, const bool isDrag)
+// CFDEM's forces take the particle's cell value unless their Props say
+// interpolation true (its default is false); cpmFoam always interpolates,
+// and the log says so (docs/cfdem-keywords.md, "Props of a selected model")
+void logInterpolationDefault(const dictionary& props, const word& model)
 {
-    if (!props.found("interpolation"))
-    {
-        Info<< "cpmCouplingSettings: " << model << "Props has no interpolation: CFDEM's default false takes the"
-            << " particle's cell value; cpmFoam interpolates the gas fields trilinearly to the particles" << endl;
-    }
-    if (isDrag && !props.found("implForceDEM"))
-    {
-        Info<< "cpmCouplingSettings: " << model << "Props has no implForceDEM: CFDEM's default false holds the drag"
-            << " force fixed over the coupling interval; cpmFoam's drag is implicit in the particle step"
-            << " (couple/cfd/force/implicit, or fix cpm)" << endl;
-    }
+    if (props.found("interpolation") && props.get<bool>("interpolation")) return;
+    Info<< "cpmCouplingSettings: " << model << "Props: interpolation "
+        << (props.found("interpolation") ? "false" : "not given (CFDEM's default false)")
+        << ": CFDEM takes the particle's cell value; cpmFoam interpolates the gas fields trilinearly to the particles"
+        << endl;
 }
 
 // gradPForceProps, viscForceProps: CFDEM's switches of the explicit forces
@@ -269,7 +261,7 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
         else
         {
             checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
-            logSwitchDefaults(in.subOrEmptyDict(f + "Props"), f, false);
+            logInterpolationDefault(in.subOrEmptyDict(f + "Props"), f);
         }
     }
     Info<< "cpmCouplingSettings: forceModels: dragModel " << drag << ", explicit forces "
@@ -336,7 +328,12 @@ void translateVoidFraction(const dictionary& in, dictionary& out)
                  + ": cpmFoam maps each particle's own volume (only 1 is valid)");
         }
     }
-    checkProps(props, model, wordList{"alphaMin", "scaleUpVol", "weight", "porosity"});
+    if (props.found("interpolation") && props.get<bool>("interpolation"))
+    {
+        stop(props, model + "Props: interpolation true: CFDEM's interpolated voidfraction field (which CFDEM"
+             " itself says does not yet work); cpmFoam maps each particle's volume (remove the entry)");
+    }
+    checkProps(props, model, wordList{"alphaMin", "scaleUpVol", "weight", "porosity", "interpolation"});
     if (!props.found("alphaMin"))
     {
         // CFDEM's default for a Props without alphaMin; cpmFoam's own (no CFDEM
@@ -470,7 +467,7 @@ Foam::dictionary Foam::cpmCouplingSettings::read(const dictionary& couplingPrope
     translateSameAsCfdem(in, out);
     const word drag(out.lookupOrDefault<word>("dragModel", "GidaspowDrag"));
     checkProps(in.subOrEmptyDict(drag + "Props"), drag, wordList{"gidaspowSwitch", "wenYuReSwitch"});
-    if (in.found("forceModels")) logSwitchDefaults(in.subOrEmptyDict(drag + "Props"), drag, true);
+    if (in.found("forceModels")) logInterpolationDefault(in.subOrEmptyDict(drag + "Props"), drag);
     const wordList forces(out.get<wordList>("explicitForces"));
     for (const word& f : forces)
     {

@@ -14,6 +14,21 @@ namespace Foam
     defineRunTimeSelectionTable(dragModel, dictionary);
 }
 
+namespace
+{
+// CFDEM's drag laws clamp an interpolated voidfraction (interpolation true in
+// their Props) at a floor of their own, whatever the voidfraction model's
+// alphaMin: KochHillDrag 0.4, DiFeliceDrag 0.3, GidaspowDrag 0.1 (release
+// 2025-07-03); docs/cfdem-keywords.md, "Props of a selected model"
+double cfdemInterpolatedFloor(const Foam::word& typeName)
+{
+    if (typeName == "KochHillDrag") return 0.4;
+    if (typeName == "DiFeliceDrag") return 0.3;
+    if (typeName == "GidaspowDrag") return 0.1;
+    return 0;
+}
+}
+
 
 Foam::dragModel::dragModel
 (
@@ -26,6 +41,14 @@ Foam::dragModel::dragModel
     cpm::DragParameters p;
     // one floor for the mapped eps_f and the drag's (cpmCouplingSettings)
     p.minVoidFraction = couplingDict.lookupOrDefault<scalar>("minVoidfraction", p.minVoidFraction);
+    const double cfdemFloor = cfdemInterpolatedFloor(typeName);
+    if (props.lookupOrDefault<bool>("interpolation", false) && cfdemFloor > p.minVoidFraction)
+    {
+        Info<< "dragModel: " << typeName << "Props interpolation true: the drag clamps eps_f at " << cfdemFloor
+            << ", as CFDEM's " << typeName << " clamps an interpolated voidfraction (the mapped voidfraction's"
+            << " floor stays minVoidfraction " << p.minVoidFraction << ")" << endl;
+        p.minVoidFraction = cfdemFloor;
+    }
     p.gidaspowSwitch = props.lookupOrDefault<scalar>("gidaspowSwitch", p.gidaspowSwitch);
     p.wenYuReSwitch = props.lookupOrDefault<scalar>("wenYuReSwitch", p.wenYuReSwitch);
     law_ = cpm::makeDragLaw(lawName, p);

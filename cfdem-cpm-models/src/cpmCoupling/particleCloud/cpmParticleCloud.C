@@ -147,6 +147,21 @@ Foam::cpmParticleCloud::cpmParticleCloud
     else if (restart_.resuming())
     {
         const fileName file(restart_.particleFile(mesh.time()));
+        if
+        (
+            exchange_->scriptReadsRestartPair() && initialParticles_ == restart_.particles()
+         && exchange_->particleStep() > restart_.particleStep()
+        )
+        {
+            // it read the pair, then ran steps of its own (CFDEM's final `run 1`)
+            FatalErrorInFunction
+                << "resuming at t = " << mesh.time().timeName() << " s: the particle script read " << file
+                << " (step " << restart_.particleStep() << ") and then ran "
+                << exchange_->particleStep() - restart_.particleStep() << " step(s) of its own before the coupling,"
+                << " so the particles are no longer where the gas of that time has them. Give its `run` after"
+                << " read_restart (CFDEM's final `run 1`) 0 steps, or skip it when cpm_resume is 1"
+                << " (docs/cpmFoam.md, \"Restart\")" << exit(FatalError);
+        }
         if (exchange_->particleStep() != restart_.particleStep() || initialParticles_ != restart_.particles())
         {
             FatalErrorInFunction
