@@ -50,6 +50,24 @@ expect drag_treat_explicit "GidaspowDragProps: treatForceExplicit true: cpmFoam 
   "edit=$props:\$a GidaspowDragProps { treatForceExplicit true; }"
 expect props_unknown_key "gradPForceProps: unknown keyword fluidDensity" -- \
   "edit=$props:s/^dragModel .*/forceModels (GidaspowDrag gradPForce); gradPForceProps { treatForceExplicit true; fluidDensity 1.2; }/"
+# issue 23: a regular-expression key inside a Props stands for the keys it
+# matches (read through OpenFOAM's lookups), and must match one
+expect props_regex_resolved "GidaspowDragProps: treatForceExplicit true: cpmFoam couples the drag implicitly" -- \
+  "edit=$props:\$a GidaspowDragProps { \"(treatForceExplicit|foo)\" true; }"
+expect props_regex_unknown "GidaspowDragProps: regular-expression key \"(nothing|atAll)\" matches none of its keywords" -- \
+  "edit=$props:\$a GidaspowDragProps { \"(nothing|atAll)\" 1; }"
+# issue 23: CFDEM's switches and command models that cpmFoam does not have
+expect impl_force_dem_false "GidaspowDragProps: implForceDEM false: cpmFoam's drag is always implicit" -- \
+  "edit=$props:\$a GidaspowDragProps { implForceDEM false; }"
+expect voidfraction_interpolation "dividedProps: interpolation true: CFDEM's interpolated voidfraction field" -- \
+  "edit=$props:s/^voidFractionModel .*/voidFractionModel divided; dividedProps { interpolation true; }/"
+commands=cfdemTutorial/CFD/constant/liggghtsCommands:CFD/constant/liggghtsCommands
+expect liggghts_command_unknown "liggghtsCommandModels: execute: cpmFoam runs the particle steps (runLiggghts)" -- \
+  "copy=$commands" "edit=CFD/constant/liggghtsCommands:s/^ *writeLiggghts/   execute/"
+expect write_last "writeLiggghtsProps: writeLast is CFDEM's old name" -- \
+  "copy=$commands" "edit=CFD/constant/liggghtsCommands:s/^ *overwrite on;/    writeLast on;/"
+expect write_props_regex_unknown "writeLiggghtsProps: regular-expression key \"(nothing|atAll)\" matches none" -- \
+  "copy=$commands" "edit=CFD/constant/liggghtsCommands:s/^ *overwrite on;/    \"(nothing|atAll)\" on;/"
 # issue 23: the gas density in both places, disagreeing
 expect two_densities "two gas densities: rho 1.2 in constant/transportProperties and 1000 in" -- \
   "copy=cfdemTutorial/CFD/0/rho:CFD/0/rho"

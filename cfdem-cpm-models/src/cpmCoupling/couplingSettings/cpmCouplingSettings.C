@@ -63,55 +63,85 @@ const FieldName fieldNames[] =
     {"pFieldName", "p"}, {"granVelFieldName", "Us"}, {"UsFieldName", "Us"}, {"densityFieldName", "rho"}
 };
 
+// The keys a selected model's Props may hold: own, the field names, the
+// CFDEM switches
+wordList validPropsKeys(const wordList& own)
+{
+    wordList valid(own);
+    for (const FieldName& f : fieldNames) valid.append(word(f.key));
+    valid.append(wordList{"interpolation", "verbose", "implForceDEM", "treatForceExplicit"});
+    return valid;
+}
+
+// One key of a selected model's Props (read through props, which resolves a
+// regular-expression key as the dictionary does)
+void checkPropsKey(const dictionary& props, const word& model, const wordList& own, const word& key)
+{
+    if (own.found(key)) return;
+    for (const FieldName& f : fieldNames)
+    {
+        if (key != f.key) continue;
+        const word name(props.get<word>(key));
+        if (name != f.field)
+        {
+            stop(props, model + "Props: " + key + " \"" + name + "\": cpmFoam's field is " + f.field
+                 + " (its fields cannot be renamed)");
+        }
+        return;
+    }
+    if (key == "verbose") return;
+    if (key == "interpolation")
+    {
+        props.get<bool>(key);   // either value: the log says what cpmFoam does (logInterpolationDefault)
+        return;
+    }
+    if (key == "implForceDEM")
+    {
+        if (!props.get<bool>(key))
+            stop(props, model + "Props: implForceDEM false: cpmFoam's drag is always implicit in the particle"
+                 " step (LIGGGHTS' couple/cfd/force/implicit, or fix cpm); remove the entry");
+        return;
+    }
+    if (key == "treatForceExplicit")
+    {
+        if (props.get<bool>(key))
+            stop(props, model + "Props: treatForceExplicit true: cpmFoam couples the drag implicitly"
+                 " (remove the entry)");
+        return;
+    }
+    if (key == "minVoidFraction")
+    {
+        stop(props, model + "Props: minVoidFraction: the one voidfraction floor is minVoidfraction in"
+             " couplingProperties (it floors the mapped voidfraction, and so the drag's)");
+    }
+    stop(props, model + "Props: unknown keyword " + key + "; valid: " + joined(validPropsKeys(own)));
+}
+
 // A selected model's Props: the field names must be cpmFoam's, the CFDEM
-// switches must say what cpmFoam does, any other key must be in own.
+// switches must say what cpmFoam does, any other key must be in own. A
+// regular-expression key stands for every valid key it matches.
 void checkProps(const dictionary& props, const word& model, const wordList& own)
 {
     for (const entry& e : props)
     {
-        const word& key = e.keyword();
-        if (own.found(key)) continue;
-        bool known = false;
-        for (const FieldName& f : fieldNames)
+        if (!e.keyword().isPattern())
         {
-            if (key != f.key) continue;
-            known = true;
-            const word name(props.get<word>(key));
-            if (name != f.field)
-            {
-                stop(props, model + "Props: " + key + " \"" + name + "\": cpmFoam's field is " + f.field
-                     + " (its fields cannot be renamed)");
-            }
-        }
-        if (known || key == "verbose") continue;
-        if (key == "interpolation")
-        {
-            props.get<bool>(key);   // either value: the log says what cpmFoam does (logInterpolationDefault)
+            checkPropsKey(props, model, own, e.keyword());
             continue;
         }
-        if (key == "implForceDEM")
+        const wordList valid(validPropsKeys(own));
+        bool matches = false;
+        for (const word& key : valid)
         {
-            if (!props.get<bool>(key))
-                stop(props, model + "Props: implForceDEM false: cpmFoam's drag is always implicit in the particle"
-                     " step (LIGGGHTS' couple/cfd/force/implicit, or fix cpm); remove the entry");
-            continue;
+            if (!e.keyword().match(key)) continue;
+            matches = true;
+            checkPropsKey(props, model, own, key);
         }
-        if (key == "treatForceExplicit")
+        if (!matches)
         {
-            if (props.get<bool>(key))
-                stop(props, model + "Props: treatForceExplicit true: cpmFoam couples the drag implicitly"
-                     " (remove the entry)");
-            continue;
+            stop(props, model + "Props: regular-expression key \"" + e.keyword() + "\" matches none of its"
+                 " keywords (" + joined(valid) + ")");
         }
-        if (key == "minVoidFraction")
-        {
-            stop(props, model + "Props: minVoidFraction: the one voidfraction floor is minVoidfraction in"
-                 " couplingProperties (it floors the mapped voidfraction, and so the drag's)");
-        }
-        wordList valid(own);
-        for (const FieldName& f : fieldNames) valid.append(word(f.key));
-        valid.append(wordList{"interpolation", "verbose", "implForceDEM", "treatForceExplicit"});
-        stop(props, model + "Props: unknown keyword " + key + "; valid: " + joined(valid));
     }
 }
 

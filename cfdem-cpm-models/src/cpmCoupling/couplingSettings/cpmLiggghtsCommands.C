@@ -37,11 +37,21 @@ Foam::cpmLiggghtsCommands::cpmLiggghtsCommands(const Time& time)
     const wordList valid{"writeLastOnly", "writeEvery", "path", "writeName", "overwrite", "verbose"};
     for (const entry& e : props)
     {
-        const word& key = e.keyword();
+        const keyType& key = e.keyword();
         if (key == "writeLast")
         {
             FatalIOErrorInFunction(props)
                 << "writeLiggghtsProps: writeLast is CFDEM's old name, which CFDEM refuses too: use writeLastOnly"
+                << exit(FatalIOError);
+        }
+        if (key.isPattern())
+        {
+            // read through the dictionary's own lookups below; it must stand for a valid key
+            bool matches = false;
+            for (const word& k : valid) matches = matches || key.match(k);
+            if (matches) continue;
+            FatalIOErrorInFunction(props)
+                << "writeLiggghtsProps: regular-expression key " << key << " matches none of " << valid
                 << exit(FatalIOError);
         }
         if (!valid.found(key))
