@@ -46,6 +46,7 @@ check "KochHill's floor of an interpolated voidfraction, as CFDEM's" grep -q "Ko
 check "the regex-keyed twoWayMPIProps" grep -q 'script "../DEM/in.liggghts_run"' log.cpmFoam
 check "the run's end" grep -q "^End" log.cpmFoam
 check "LIGGGHTS' log where the script sends it" grep -q "^ *Step *Atoms" ../DEM/log.liggghts
+check "the log says where LIGGGHTS' log went" grep -q "the script's log command sends LIGGGHTS' log to .*/DEM/log.liggghts" log.cpmFoam
 check "writeLiggghts said" grep -q "writeLiggghts: .*DEM/post/restart/liggghts.restartCFDEM at t = 0.4 s" log.cpmFoam
 check "writeLiggghts' file" test -s ../DEM/post/restart/liggghts.restartCFDEM
 

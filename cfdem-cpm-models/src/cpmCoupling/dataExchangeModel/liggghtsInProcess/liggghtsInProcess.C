@@ -293,6 +293,11 @@ public:
         readsRestartPair_ = namesRestartFile(script, script.path());
         const InLiggghts guard;
         lmp_->input->file(script.c_str());
+        const std::string log(liggghtsLogPath());
+        if (!log.empty() && fileName(log) != cwd()/"log.liggghts")
+        {
+            Info<< "LIGGGHTS in-process: the script's log command sends LIGGGHTS' log to " << log.c_str() << endl;
+        }
         checkProcessorGrid(grid);
     }
 
