@@ -10,7 +10,9 @@
     Valid names: GidaspowDrag, WenYuDrag, ErgunDrag, DiFeliceDrag,
     KochHillDrag, BeetstraDrag. Props (all optional): gidaspowSwitch,
     wenYuReSwitch (cpm::DragParameters). The eps_f clamp of the laws is
-    couplingProperties' minVoidfraction, the floor of the mapped eps_f.
+    couplingProperties' minVoidfraction, the floor of the mapped eps_f;
+    a CFDEM Props with interpolation true raises it to the floor CFDEM's
+    law puts on an interpolated voidfraction (dragModel.C).
 \*---------------------------------------------------------------------------*/
 #ifndef cpmDragModel_H
 #define cpmDragModel_H
