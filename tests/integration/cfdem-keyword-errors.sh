@@ -71,6 +71,11 @@ expect write_props_regex_unknown "writeLiggghtsProps: regular-expression key \"(
 # issue 23: the gas density in both places, disagreeing
 expect two_densities "two gas densities: rho 1.2 in constant/transportProperties and 1000 in" -- \
   "copy=cfdemTutorial/CFD/0/rho:CFD/0/rho"
+# issue 23: a density field that is not uniform (the settling mesh's 640 cells, one of them 1001)
+rho_cells="$(printf '1000 %.0s' $(seq 639))1001"
+expect rho_not_uniform "is not uniform (1000 to 1001 kg/m^3): cpmFoam's gas is incompressible" -- \
+  "copy=cfdemTutorial/CFD/0/rho:CFD/0/rho" \
+  "edit=CFD/0/rho:s/^internalField .*/internalField nonuniform List<scalar> 640 ($rho_cells);/"
 # issue 23: CFDEM's explicit drag coupling in the DEM script says what to write instead
 expect explicit_couple_fix "couple/cfd/force' is CFDEM's explicit drag coupling" -- mode=dem \
   "edit=DEM/in.liggghts_dem:s|couple/cfd/force/implicit|couple/cfd/force|"
