@@ -63,6 +63,19 @@ const FieldName fieldNames[] =
     {"pFieldName", "p"}, {"granVelFieldName", "Us"}, {"UsFieldName", "Us"}, {"densityFieldName", "rho"}
 };
 
+// Whether a key names a Props dictionary (CFDEM's <model>Props)
+bool namesProps(const std::string& key)
+{
+    return key.size() > 5 && key.compare(key.size() - 5, 5, "Props") == 0;
+}
+
+// Whether a regular-expression key matches one of keys
+bool matchesAny(const keyType& pattern, const wordList& keys)
+{
+    for (const word& k : keys) if (pattern.match(k)) return true;
+    return false;
+}
+
 // The keys a selected model's Props may hold: own, the field names, the
 // CFDEM switches
 wordList validPropsKeys(const wordList& own)
@@ -130,14 +143,11 @@ void checkProps(const dictionary& props, const word& model, const wordList& own)
             continue;
         }
         const wordList valid(validPropsKeys(own));
-        bool matches = false;
         for (const word& key : valid)
         {
-            if (!e.keyword().match(key)) continue;
-            matches = true;
-            checkPropsKey(props, model, own, key);
+            if (e.keyword().match(key)) checkPropsKey(props, model, own, key);
         }
-        if (!matches)
+        if (!matchesAny(e.keyword(), valid))
         {
             stop(props, model + "Props: regular-expression key \"" + e.keyword() + "\" matches none of its"
                  " keywords (" + joined(valid) + ")");
@@ -290,8 +300,9 @@ void translateForceModels(const dictionary& in, dictionary& out, const word& mod
         if (f == "Archimedes") checkArchimedesProps(in.subOrEmptyDict("ArchimedesProps"));
         else
         {
-            checkExplicitForceProps(in.subOrEmptyDict(f + "Props"), f);
-            logInterpolationDefault(in.subOrEmptyDict(f + "Props"), f);
+            const dictionary props(in.subOrEmptyDict(f + "Props"));
+            checkExplicitForceProps(props, f);
+            logInterpolationDefault(props, f);
         }
     }
     Info<< "cpmCouplingSettings: forceModels: dragModel " << drag << ", explicit forces "
@@ -430,6 +441,23 @@ void translateSameAsCfdem(const dictionary& in, dictionary& out)
     }
 }
 
+// CFDEM's drag laws clamp an interpolated voidfraction (interpolation true in
+// their Props) at a floor of their own, whatever the voidfraction model's
+// alphaMin: KochHillDrag 0.4, DiFeliceDrag 0.3, GidaspowDrag 0.1 (release
+// 2025-07-03). The drag model raises its eps_f clamp to the internal
+// dragVoidfractionFloor (docs/cfdem-keywords.md, "Props of a selected model")
+void translateInterpolatedDragFloor(const dictionary& dragProps, const word& drag, dictionary& out)
+{
+    if (!dragProps.lookupOrDefault<bool>("interpolation", false)) return;
+    const scalar floor = drag == "KochHillDrag" ? 0.4 : drag == "DiFeliceDrag" ? 0.3 : drag == "GidaspowDrag" ? 0.1 : 0;
+    const scalar minVoidfraction = out.lookupOrDefault<scalar>("minVoidfraction", cpm::DragParameters{}.minVoidFraction);
+    if (floor <= minVoidfraction) return;
+    out.set("dragVoidfractionFloor", floor);
+    Info<< "cpmCouplingSettings: " << drag << "Props interpolation true: the drag clamps eps_f at " << floor
+        << ", as CFDEM's " << drag << " clamps an interpolated voidfraction (the mapped voidfraction's"
+        << " floor stays minVoidfraction " << minVoidfraction << ")" << endl;
+}
+
 // A regular-expression key whose alternatives all name Props dictionaries,
 // as CFDEM's tutorials write "(engineProps|turboEngineProps)" { ... }
 bool isPropsPattern(const std::string& pattern)
@@ -441,7 +469,7 @@ bool isPropsPattern(const std::string& pattern)
     {
         const std::size_t end = alternatives.find('|', begin);
         const std::string one(alternatives.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
-        if (one.size() <= 5 || one.compare(one.size() - 5, 5, "Props") != 0) return false;
+        if (!namesProps(one)) return false;
         if (end == std::string::npos) return true;
         begin = end + 1;
     }
@@ -462,16 +490,13 @@ void checkNothingUnknown(const dictionary& in)
             // OpenFOAM's lookups (get, found, subDict) match a regular-expression
             // key as the dictionary does; here it must stand for something read
             if (isPropsPattern(key) && e.isDict()) continue;
-            bool matches = false;
-            for (const word& k : ownKeys) matches = matches || e.keyword().match(k);
-            for (const word& k : cfdem) matches = matches || e.keyword().match(k);
-            if (matches) continue;
+            if (matchesAny(e.keyword(), ownKeys) || matchesAny(e.keyword(), cfdem)) continue;
             stop(in, "regular-expression key \"" + key + "\" in couplingProperties matches none of cpmFoam's keywords"
                  " (" + joined(ownKeys) + ") nor CFDEM's it reads (" + joined(cfdem) + "), and is not a Props"
                  " dictionary");
         }
         if (ownKeys.found(key) || cfdem.found(key)) continue;
-        if (e.isDict() && key.size() > 5 && key.compare(key.size() - 5, 5, "Props") == 0) continue;
+        if (e.isDict() && namesProps(key)) continue;
         if (key == "FoamFile") continue;
         stop(in, "unknown keyword " + key + " in couplingProperties; cpmFoam's keywords: " + joined(ownKeys)
              + "; CFDEM's it reads: " + joined(cfdem) + ", twoWayMPIProps and the models' Props");
@@ -496,8 +521,10 @@ Foam::dictionary Foam::cpmCouplingSettings::read(const dictionary& couplingPrope
     translateVoidFraction(in, out);
     translateSameAsCfdem(in, out);
     const word drag(out.lookupOrDefault<word>("dragModel", "GidaspowDrag"));
-    checkProps(in.subOrEmptyDict(drag + "Props"), drag, wordList{"gidaspowSwitch", "wenYuReSwitch"});
-    if (in.found("forceModels")) logInterpolationDefault(in.subOrEmptyDict(drag + "Props"), drag);
+    const dictionary dragProps(in.subOrEmptyDict(drag + "Props"));
+    checkProps(dragProps, drag, wordList{"gidaspowSwitch", "wenYuReSwitch"});
+    if (in.found("forceModels")) logInterpolationDefault(dragProps, drag);
+    translateInterpolatedDragFloor(dragProps, drag, out);
     const wordList forces(out.get<wordList>("explicitForces"));
     for (const word& f : forces)
     {

@@ -8,25 +8,12 @@
 #include "cpmModelSelector.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <algorithm>
+
 namespace Foam
 {
     defineTypeNameAndDebug(dragModel, 0);
     defineRunTimeSelectionTable(dragModel, dictionary);
-}
-
-namespace
-{
-// CFDEM's drag laws clamp an interpolated voidfraction (interpolation true in
-// their Props) at a floor of their own, whatever the voidfraction model's
-// alphaMin: KochHillDrag 0.4, DiFeliceDrag 0.3, GidaspowDrag 0.1 (release
-// 2025-07-03); docs/cfdem-keywords.md, "Props of a selected model"
-double cfdemInterpolatedFloor(const Foam::word& typeName)
-{
-    if (typeName == "KochHillDrag") return 0.4;
-    if (typeName == "DiFeliceDrag") return 0.3;
-    if (typeName == "GidaspowDrag") return 0.1;
-    return 0;
-}
 }
 
 
@@ -39,16 +26,10 @@ Foam::dragModel::dragModel
 {
     const dictionary props(couplingDict.subOrEmptyDict(typeName + "Props"));
     cpm::DragParameters p;
-    // one floor for the mapped eps_f and the drag's (cpmCouplingSettings)
+    // the floor of the mapped eps_f is the drag's clamp too, unless a CFDEM
+    // Props raised the drag's (cpmCouplingSettings, dragVoidfractionFloor)
     p.minVoidFraction = couplingDict.lookupOrDefault<scalar>("minVoidfraction", p.minVoidFraction);
-    const double cfdemFloor = cfdemInterpolatedFloor(typeName);
-    if (props.lookupOrDefault<bool>("interpolation", false) && cfdemFloor > p.minVoidFraction)
-    {
-        Info<< "dragModel: " << typeName << "Props interpolation true: the drag clamps eps_f at " << cfdemFloor
-            << ", as CFDEM's " << typeName << " clamps an interpolated voidfraction (the mapped voidfraction's"
-            << " floor stays minVoidfraction " << p.minVoidFraction << ")" << endl;
-        p.minVoidFraction = cfdemFloor;
-    }
+    p.minVoidFraction = std::max(p.minVoidFraction, couplingDict.lookupOrDefault<scalar>("dragVoidfractionFloor", 0));
     p.gidaspowSwitch = props.lookupOrDefault<scalar>("gidaspowSwitch", p.gidaspowSwitch);
     p.wenYuReSwitch = props.lookupOrDefault<scalar>("wenYuReSwitch", p.wenYuReSwitch);
     law_ = cpm::makeDragLaw(lawName, p);

@@ -12,7 +12,8 @@
     wenYuReSwitch (cpm::DragParameters). The eps_f clamp of the laws is
     couplingProperties' minVoidfraction, the floor of the mapped eps_f;
     a CFDEM Props with interpolation true raises it to the floor CFDEM's
-    law puts on an interpolated voidfraction (dragModel.C).
+    law puts on an interpolated voidfraction (cpmCouplingSettings'
+    internal dragVoidfractionFloor).
 \*---------------------------------------------------------------------------*/
 #ifndef cpmDragModel_H
 #define cpmDragModel_H
