@@ -1,0 +1,215 @@
+// The polyhedral mesh of issue 29 (poly_mesh.hpp; docs/cpm-core.md, "Meshes"):
+// OpenFOAM's geometry on graded and curved hexahedra, and point location.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <stdexcept>
+
+#include "cpm/grid.hpp"
+#include "cpm/poly_mesh.hpp"
+
+namespace cpm {
+namespace {
+
+using Mapping = std::function<Vec3(double, double, double)>;   // lattice (i, j, k) -> position
+
+// A structured nx x ny x nz hexahedral mesh in OpenFOAM's layout (internal
+// faces first, each face's normal out of its owner), cell i + nx (j + ny k),
+// its points at mapping(i, j, k) of the lattice.
+PolyMeshData hexMesh(int nx, int ny, int nz, const Mapping& at) {
+  PolyMeshData m;
+  auto point = [&](int i, int j, int k) { return static_cast<std::int64_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        const Vec3 x = at(i, j, k);
+        m.points.insert(m.points.end(), {x[0], x[1], x[2]});
+      }
+  auto cell = [&](int i, int j, int k) { return static_cast<std::int64_t>(i + nx * (j + ny * k)); };
+  struct Face { std::array<std::int64_t, 4> p; std::int64_t owner, neighbour; };
+  std::vector<Face> internal, boundary;
+  // the face on lattice plane `at` of axis a through lattice corner (i, j, k),
+  // ordered so that its normal is +a
+  auto quad = [&](int a, int i, int j, int k) {
+    std::array<int, 3> c0{{i, j, k}};
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    std::array<int, 3> c1 = c0, c2 = c0, c3 = c0;
+    c1[u] += 1; c2[u] += 1; c2[v] += 1; c3[v] += 1;
+    return std::array<std::int64_t, 4>{{point(c0[0], c0[1], c0[2]), point(c1[0], c1[1], c1[2]),
+                                         point(c2[0], c2[1], c2[2]), point(c3[0], c3[1], c3[2])}};
+  };
+  const std::array<int, 3> n{{nx, ny, nz}};
+  for (int a = 0; a < 3; ++a) {
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    for (int s = 0; s <= n[a]; ++s)
+      for (int q = 0; q < n[v]; ++q)
+        for (int r = 0; r < n[u]; ++r) {
+          std::array<int, 3> c{};
+          c[a] = s; c[u] = r; c[v] = q;
+          auto pts = quad(a, c[0], c[1], c[2]);
+          std::array<int, 3> below = c, above = c;
+          below[a] -= 1;
+          if (s == 0) {
+            std::swap(pts[1], pts[3]);   // out of cell `above`: normal -a
+            boundary.push_back({pts, cell(above[0], above[1], above[2]), -1});
+          } else if (s == n[a]) {
+            boundary.push_back({pts, cell(below[0], below[1], below[2]), -1});
+          } else {
+            internal.push_back({pts, cell(below[0], below[1], below[2]), cell(above[0], above[1], above[2])});
+          }
+        }
+  }
+  m.faceStart.push_back(0);
+  for (const auto* list : {&internal, &boundary})
+    for (const Face& f : *list) {
+      m.facePoints.insert(m.facePoints.end(), f.p.begin(), f.p.end());
+      m.faceStart.push_back(static_cast<std::int64_t>(m.facePoints.size()));
+      m.owner.push_back(f.owner);
+      if (f.neighbour >= 0) m.neighbour.push_back(f.neighbour);
+    }
+  return m;
+}
+
+// A cylinder of radius R and height H about the z axis: the square lattice
+// mapped onto the disc (the elliptical square-to-disc map), so the cells
+// near the rim are curved hexahedra with non-planar faces, as an O-grid's.
+Mapping cylinder(int n, int nz, double R, double H) {
+  return [=](double i, double j, double k) {
+    const double u = 2.0 * i / n - 1.0, v = 2.0 * j / n - 1.0;
+    return Vec3(R * u * std::sqrt(1.0 - 0.5 * v * v), R * v * std::sqrt(1.0 - 0.5 * u * u), H * k / nz);
+  };
+}
+
+// Graded box [0,Lx] x [0,Ly] x [0,Lz]: cells grow along x and shrink along z.
+Mapping gradedBox(int nx, int ny, int nz) {
+  return [=](double i, double j, double k) {
+    return Vec3(0.1 * std::pow(i / nx, 1.5), 0.05 * j / ny, 0.2 * (1.0 - std::pow(1.0 - k / nz, 2.0)));
+  };
+}
+
+TEST(PolyMesh, UnitCubeInEightCellsHasOpenFoamsGeometry) {
+  const PolyMesh mesh(hexMesh(2, 2, 2, [](double i, double j, double k) { return Vec3(0.5 * i, 0.5 * j, 0.5 * k); }));
+  ASSERT_EQ(mesh.numCells(), 8u);
+  EXPECT_EQ(mesh.numInternalFaces(), 12u);
+  EXPECT_EQ(mesh.numFaces(), 36u);
+  for (std::size_t c = 0; c < 8; ++c) {
+    EXPECT_NEAR(mesh.cellVolume(c), 0.125, 1e-15);
+    const Vec3 expected(0.25 + 0.5 * (c % 2), 0.25 + 0.5 * ((c / 2) % 2), 0.25 + 0.5 * (c / 4));
+    EXPECT_LT((mesh.cellCentre(c) - expected).norm(), 1e-15) << c;
+    const double p[3] = {expected[0], expected[1], expected[2]};
+    EXPECT_EQ(mesh.cellOf(p), static_cast<long>(c));
+  }
+  for (std::size_t f = 0; f < mesh.numFaces(); ++f) EXPECT_NEAR(mesh.faceArea(f).norm(), 0.25, 1e-15);
+}
+
+// Each face's normal leaves its owner: the owner's centre is behind every
+// face plane, and the neighbour's in front.
+TEST(PolyMesh, FaceNormalsPointOutOfTheOwner) {
+  const PolyMesh mesh(hexMesh(6, 6, 3, cylinder(6, 3, 0.05, 0.1)));
+  for (std::size_t f = 0; f < mesh.numFaces(); ++f) {
+    const Vec3 s = mesh.faceArea(f), cf = mesh.faceCentre(f);
+    EXPECT_LT(s.dot(mesh.cellCentre(mesh.owner(f)) - cf), 0.0) << f;
+    if (f < mesh.numInternalFaces()) EXPECT_GT(s.dot(mesh.cellCentre(mesh.neighbour(f)) - cf), 0.0) << f;
+  }
+}
+
+// The cell volumes add up to the volume the boundary encloses (Gauss:
+// V = 1/3 sum_boundary C_f . S_f), on curved cells with non-planar faces,
+// and to the exact box on a graded mesh.
+TEST(PolyMesh, CellVolumesFillTheDomain) {
+  for (const auto& [name, data] : {std::pair<const char*, PolyMeshData>{"graded", hexMesh(7, 3, 9, gradedBox(7, 3, 9))},
+                                   {"cylinder", hexMesh(8, 8, 4, cylinder(8, 4, 0.05, 0.1))}}) {
+    const PolyMesh mesh(data);
+    double cells = 0.0, enclosed = 0.0;
+    for (std::size_t c = 0; c < mesh.numCells(); ++c) {
+      EXPECT_GT(mesh.cellVolume(c), 0.0);
+      cells += mesh.cellVolume(c);
+    }
+    for (std::size_t f = mesh.numInternalFaces(); f < mesh.numFaces(); ++f)
+      enclosed += mesh.faceCentre(f).dot(mesh.faceArea(f)) / 3.0;
+    EXPECT_NEAR(cells, enclosed, 1e-12 * enclosed) << name;
+    if (std::string(name) == "graded") EXPECT_NEAR(cells, 0.1 * 0.05 * 0.2, 1e-15) << name;
+    else EXPECT_NEAR(cells, M_PI * 0.05 * 0.05 * 0.1, 0.05 * M_PI * 0.05 * 0.05 * 0.1) << name;   // the polygon's area
+  }
+}
+
+// Every point of the domain is in the cell the search returns, that cell is
+// the one a brute-force face-plane test finds, and the walk from any hint
+// agrees with the search.
+TEST(PolyMesh, LocatesPointsInCurvedAndGradedCells) {
+  for (const auto& data : {hexMesh(7, 3, 9, gradedBox(7, 3, 9)), hexMesh(10, 10, 5, cylinder(10, 5, 0.05, 0.1))}) {
+    const PolyMesh mesh(data);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int inside = 0;
+    for (int n = 0; n < 4000; ++n) {
+      // a random point of a random cell: a convex combination of its centre and a face centre
+      const std::size_t c = static_cast<std::size_t>(unit(rng) * mesh.numCells()) % mesh.numCells();
+      const std::int64_t* f = mesh.cellFacesBegin(c) + static_cast<int>(unit(rng) * 6) % 6;
+      const double s = 0.98 * unit(rng);
+      const Vec3 x = (1.0 - s) * mesh.cellCentre(c) + s * mesh.faceCentre(*f);
+      const double p[3] = {x[0], x[1], x[2]};
+      const long found = mesh.cellOf(p);
+      ASSERT_GE(found, 0) << "point " << x.transpose() << " of cell " << c;
+      EXPECT_TRUE(mesh.contains(static_cast<std::size_t>(found), p));
+      EXPECT_EQ(found, static_cast<long>(c)) << "a point 98% of the way to a face is in its own cell";
+      for (long hint : {0L, static_cast<long>(mesh.numCells() - 1), found}) EXPECT_EQ(mesh.cellOf(p, hint), found);
+      int holders = 0;
+      for (std::size_t q = 0; q < mesh.numCells(); ++q) holders += mesh.contains(q, p);
+      EXPECT_EQ(holders, 1);
+      ++inside;
+    }
+    EXPECT_EQ(inside, 4000);
+  }
+}
+
+TEST(PolyMesh, PointsOutsideTheMeshAreInNoCell) {
+  const PolyMesh mesh(hexMesh(10, 10, 5, cylinder(10, 5, 0.05, 0.1)));
+  // outside the curved wall but inside the bounding box (near the square's corner), above the top, NaN
+  const double corner[3] = {0.048, 0.048, 0.05}, above[3] = {0.0, 0.0, 0.1001}, nan[3] = {NAN, 0.0, 0.0};
+  for (const double* p : {corner, above, nan}) {
+    EXPECT_EQ(mesh.cellOf(p), -1);
+    EXPECT_EQ(mesh.cellOf(p, 17), -1);
+  }
+}
+
+TEST(PolyMesh, UniformLocatorIsTheGridInsideAndNoCellOutside) {
+  const Grid grid({0, 0, 0}, {0.015, 0.15, 0.45}, {3, 15, 45});
+  const UniformLocator locate(grid);
+  EXPECT_EQ(locate.numCells(), grid.numCells());
+  const double in[3] = {0.012, 0.071, 0.449}, out[3] = {0.012, -1e-9, 0.2};
+  EXPECT_EQ(locate.cellOf(in), static_cast<long>(grid.cellOf(in)));
+  EXPECT_EQ(locate.cellOf(out), -1);
+  // the same mesh as polyhedra: the same cells
+  const PolyMesh mesh(hexMesh(3, 15, 45, [](double i, double j, double k) { return Vec3(0.005 * i, 0.01 * j, 0.01 * k); }));
+  EXPECT_EQ(mesh.cellOf(in), locate.cellOf(in));
+}
+
+TEST(PolyMesh, RejectsInconsistentData) {
+  PolyMeshData good = hexMesh(2, 2, 2, [](double i, double j, double k) { return Vec3(i, j, k); });
+  auto expectThrowNaming = [](PolyMeshData d, const std::string& what) {
+    try {
+      PolyMesh mesh(std::move(d));
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  PolyMeshData d = good;
+  d.facePoints[5] = 1000;
+  expectThrowNaming(d, "names point 1000");
+  d = good;
+  d.faceStart.pop_back();
+  expectThrowNaming(d, "faceStart");
+  d = good;
+  d.neighbour[0] = d.owner[0];
+  expectThrowNaming(d, "internal face 0");
+  d = good;
+  d.points.pop_back();
+  expectThrowNaming(d, "3 numbers per point");
+}
+
+}  // namespace
+}  // namespace cpm
