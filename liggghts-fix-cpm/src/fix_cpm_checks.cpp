@@ -279,10 +279,13 @@ void FixCPM::checkParticlesInsideGrid()
   stopIfAnyRankFailed(failure);
 }
 // A solids fraction above 1 at the start is particles that overlap (a
-// lattice closer than a diameter, a data file in other units).
+// lattice closer than a diameter, a data file in other units). Only at step
+// 0: a state that a simulation made (a restart, a second run) may hold
+// such a cell, since CPM's particles have no volume of their own
+// (docs/model.md section 7a), and the run must go on from it.
 void FixCPM::checkInitialPacking()
 {
-  if (!(maxEpsS_ > 1.0)) return;
+  if (!(maxEpsS_ > 1.0) || update->ntimestep > 0) return;
   char msg[240];
   snprintf(msg, sizeof msg,
            "fix cpm: the solids fraction at the start of the run reaches %g in a cell, above 1: the particles overlap "
