@@ -270,6 +270,17 @@ if(TARGET cpmCouplingCheck)
               --expect "Gauss linear off by up to 3.5," --expect "End"
               -- $<TARGET_FILE:cpmCouplingCheck> -checkGradient inlet ${_par})
     set_tests_properties(openfoam_inlet_gradient_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
+    # (issue 29) the general path on an O-grid cylinder: random particles anywhere
+    # in its bounding box (a quarter outside the curved wall), mapped by CFDEM's
+    # divided model to the cells of whichever rank (volume exact) and given the
+    # gas of the cell OpenFOAM's findCell names
+    set(_cyl "${PROJECT_SOURCE_DIR}/cases/tests/packedBedCylinder/CFD")
+    add_test(NAME openfoam_poly_mapping_check_np${np}
+      COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/openfoam_poly_mapping_check_np${np}
+              --copy ${_cyl}/system --copy ${_cyl}/constant --pre "mkdir -p 0 && cp ${PROJECT_SOURCE_DIR}/cases/common/fvS* system/" ${_pre}
+              --expect "mapped volume off by" --expect " 0 given another cell's gas than findCell's" --expect "End"
+              -- $<TARGET_FILE:cpmCouplingCheck> -checkPolyMapping 4000 ${_par})
+    set_tests_properties(openfoam_poly_mapping_check_np${np} PROPERTIES LABELS integration TIMEOUT 120 PROCESSORS ${np})
     # (issue 13) CFDEM's viscForce: div tau of a quadratic U is exact (sign and size)
     add_test(NAME openfoam_visc_force_check_np${np}
       COMMAND bash ${CHECK_RUN} --np ${np} --workdir ${TEST_WORK}/openfoam_visc_force_check_np${np}
@@ -332,9 +343,22 @@ if(TARGET cpmFoam)
   coupled_error_test(bad_particle_mode "mode=sph" "particleMode sph is not valid: use cpm or dem")
   coupled_error_test(missing_script "script=../DEM/in.missing" "in.missing\\\" not found")
   coupled_error_test(non_uniform_mesh "edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/"
-    "the CPM coupling needs a uniform Cartesian mesh")
+    "fix cpm (particleMode cpm) needs a uniform Cartesian mesh, and the mesh has")
   coupled_error_test(dem_time_step "mode=dem edit=DEM/in.liggghts_dem:s/timestep\\ .*/timestep\\ 0.00003/"
     "is not a whole multiple of the LIGGGHTS time step")
+
+  # (issue 29) DEM mode on any mesh: a fixed bed in an O-grid cylinder (curved,
+  # non-orthogonal cells; CFDEM's divided void fraction on them) against Ergun
+  # with the bed's mean voidage (8640 beads of 1.14 mm in the mesh's 1.8369e-5 m^3);
+  # on 2 ranks by scotch, so LIGGGHTS' sub-domains are not OpenFOAM's
+  foreach(np 1 2)
+    set(_decompose "")
+    if(np GREATER 1)
+      set(_decompose "decompose=scotch")
+    endif()
+    coupled_test(coupled_packed_bed_cylinder_np${np} ${np} packedBedCylinder "inletVelocity=0.05 ${_decompose}"
+      "grep -q 'so the coupling takes the general path' log.cpmFoam && grep -q 'outside the mesh 0)' log.cpmFoam && ${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 --d 1.14e-3 --eps-s 0.36488 --L 0.06 --rtol 0.05 && ${CHECK_COUPLED} continuity log.cpmFoam")
+  endforeach()
 
   # (2) fixed packed bed: pressure drop vs Ergun at three flow rates
   set(_ergun "--d 1.14e-3 --eps-s 0.397177 --L 0.1 --rtol 0.05")

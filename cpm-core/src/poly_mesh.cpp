@@ -214,19 +214,31 @@ long PolyMesh::searchBuckets(const double* p) const {
   return -1;
 }
 
+long PolyMesh::walk(const double* p, std::size_t start, std::int64_t* exitFace, int maxSteps) const {
+  *exitFace = -1;
+  if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) return -1;
+  // across the face p is most outside of, as OpenFOAM's findCell walks from a seed
+  auto c = static_cast<std::int64_t>(start);
+  for (int step = 0; step < maxSteps; ++step) {
+    std::int64_t face = -1;
+    if (outsideDistance(static_cast<std::size_t>(c), p, &face) <= kRelativeTolerance * cellSize_[c])
+      return static_cast<long>(c);
+    if (face < 0) return -1;
+    if (static_cast<std::size_t>(face) >= numInternalFaces()) {
+      *exitFace = face;
+      return -1;
+    }
+    c = data_.owner[face] == c ? data_.neighbour[face] : data_.owner[face];
+  }
+  return -1;
+}
+
 long PolyMesh::cellOf(const double* p, long hint) const {
   if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) return -1;
   if (hint >= 0 && static_cast<std::size_t>(hint) < numCells()) {
-    // Walk towards p across the face it is most outside of; a few steps for
-    // a particle that moved less than a cell.
-    auto c = static_cast<std::int64_t>(hint);
-    for (int step = 0; step < 8; ++step) {
-      std::int64_t face = -1;
-      if (outsideDistance(static_cast<std::size_t>(c), p, &face) <= kRelativeTolerance * cellSize_[c])
-        return static_cast<long>(c);
-      if (face < 0 || static_cast<std::size_t>(face) >= numInternalFaces()) break;   // at a boundary: search
-      c = data_.owner[face] == c ? data_.neighbour[face] : data_.owner[face];
-    }
+    std::int64_t exitFace;   // a few steps for a particle that moved less than a cell
+    const long c = walk(p, static_cast<std::size_t>(hint), &exitFace);
+    if (c >= 0) return c;
   }
   return searchBuckets(p);
 }

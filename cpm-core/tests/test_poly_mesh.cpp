@@ -175,6 +175,21 @@ TEST(PolyMesh, PointsOutsideTheMeshAreInNoCell) {
   }
 }
 
+// A walk that leaves the mesh names the boundary face it left through, one
+// whose plane the point is beyond (on a convex domain: the point is outside).
+TEST(PolyMesh, WalkOutOfTheMeshNamesItsExitFace) {
+  const PolyMesh mesh(hexMesh(4, 4, 4, [](double i, double j, double k) { return Vec3(0.25 * i, 0.25 * j, 0.25 * k); }));
+  const double beyondTop[3] = {0.6, 0.4, 1.1};
+  std::int64_t exit = -2;
+  EXPECT_EQ(mesh.walk(beyondTop, 0, &exit), -1);
+  ASSERT_GE(exit, static_cast<std::int64_t>(mesh.numInternalFaces()));
+  EXPECT_NEAR(mesh.faceCentre(exit)[2], 1.0, 1e-15);   // the top, the plane p is furthest beyond
+  EXPECT_GT(mesh.faceArea(exit).dot(Eigen::Map<const Vec3>(beyondTop) - mesh.faceCentre(exit)), 0.0);
+  const double inside[3] = {0.9, 0.9, 0.9};
+  EXPECT_EQ(mesh.walk(inside, 0, &exit, 12), 63);
+  EXPECT_EQ(exit, -1);
+}
+
 TEST(PolyMesh, UniformLocatorIsTheGridInsideAndNoCellOutside) {
   const Grid grid({0, 0, 0}, {0.015, 0.15, 0.45}, {3, 15, 45});
   const UniformLocator locate(grid);

@@ -15,6 +15,7 @@
 
 #include "cpmMeshGrid.H"
 #include "cpmMpiSession.H"
+#include "cpmPolyCoupling.H"
 #include "cpmParticleCloud.H"
 #include "dataExchangeModel.H"
 #include "../solvers/cpmFoam/patchPressure.H"
@@ -87,6 +88,14 @@ int main(int argc, char *argv[])
         "checkViscousForce",
         "CFDEM's viscForce (div tau) of U = (0 0 z^2) against 8/3 nu (0 0 1) in the"
         " cells two or more away from the z ends (needs cases/common/fvSchemes), then stop"
+    );
+    argList::addOption
+    (
+        "checkPolyMapping",
+        "N",
+        "the general path on this mesh (issue 29): N random particles per rank anywhere in the mesh's"
+        " bounding box, mapped by CFDEM's divided model (their volume to the cells, exactly) and given"
+        " their cell's centre back (the cell OpenFOAM's findCell names, on whichever rank), then stop"
     );
     argList::addOption
     (
@@ -258,6 +267,75 @@ int main(int argc, char *argv[])
         if (differ)
         {
             FatalErrorInFunction << "the uniform grid's cells and findCell's disagree" << exit(FatalError);
+        }
+        Info<< "End" << endl;
+        return 0;
+    }
+
+    if (args.found("checkPolyMapping"))
+    {
+        const label n = args.get<label>("checkPolyMapping");
+        cpmPolyCoupling poly(mesh, "divided");
+        const boundBox& bb = mesh.bounds();
+        // radii up to 0.4 of the smallest cell's extent; centres anywhere in the bounding box
+        scalar minExtent = GREAT;
+        forAll(mesh.cells(), celli)
+        {
+            minExtent = min(minExtent, cmptMin(boundBox(mesh.points(), mesh.cellPoints(celli), false).span()));
+        }
+        reduce(minExtent, minOp<scalar>());
+        Random rnd(7654321 + Pstream::myProcNo());
+        std::vector<double> x(3*n), r(n), volume(n);
+        for (label i = 0; i < n; ++i)
+        {
+            for (direction d = 0; d < 3; ++d) x[3*i + d] = bb.min()[d] + rnd.sample01<scalar>()*bb.span()[d];
+            r[i] = 0.4*minExtent*rnd.sample01<scalar>();
+            volume[i] = 4.0/3.0*M_PI*r[i]*r[i]*r[i];
+        }
+        // the truth: OpenFOAM's findCell on every rank for every particle
+        List<List<point>> all(Pstream::nProcs());
+        all[Pstream::myProcNo()].setSize(n);
+        for (label i = 0; i < n; ++i) all[Pstream::myProcNo()][i] = point(x[3*i], x[3*i + 1], x[3*i + 2]);
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+        List<List<point>> centreOf(Pstream::nProcs());   // the holding cell's centre, or GREAT
+        forAll(all, q)
+        {
+            centreOf[q].setSize(all[q].size(), point::max);
+            forAll(all[q], i)
+            {
+                const label c = mesh.findCell(all[q][i]);
+                if (c >= 0) centreOf[q][i] = mesh.C()[c];
+            }
+            Pstream::listCombineGather(centreOf[q], minEqOp<point>());
+            Pstream::listCombineScatter(centreOf[q]);
+        }
+        std::vector<double> sums;
+        poly.map({x.data(), std::size_t(n)}, {r.data(), std::size_t(n)}, volume.data(), 1, sums);
+        std::vector<double> centres(3*mesh.nCells()), got(3*n);
+        forAll(mesh.C(), c) for (direction d = 0; d < 3; ++d) centres[3*c + d] = mesh.C()[c][d];
+        const label outside = returnReduce(poly.gasAtParticles(centres.data(), 3, std::size_t(n), got.data()), sumOp<label>());
+        double mapped = 0, inMesh = 0;
+        label wrongCell = 0, truthOutside = 0;
+        for (const double v : sums) mapped += v;
+        for (label i = 0; i < n; ++i)
+        {
+            const point& truth = centreOf[Pstream::myProcNo()][i];
+            if (truth == point::max) { ++truthOutside; continue; }
+            inMesh += volume[i];
+            if (mag(truth - point(got[3*i], got[3*i + 1], got[3*i + 2])) > 1e-12) ++wrongCell;
+        }
+        reduce(mapped, sumOp<double>());
+        reduce(inMesh, sumOp<double>());
+        reduce(wrongCell, sumOp<label>());
+        reduce(truthOutside, sumOp<label>());
+        const double volumeError = mag(mapped - inMesh)/max(inMesh, VSMALL);
+        Info<< "cpmCouplingCheck: general path on " << returnReduce(n, sumOp<label>()) << " particles ("
+            << truthOutside << " outside the mesh, the coupling says " << outside << "): mapped volume off by "
+            << volumeError << " (relative), " << wrongCell << " given another cell's gas than findCell's" << endl;
+        if (volumeError > 1e-12 || wrongCell > 0 || outside != truthOutside)
+        {
+            FatalErrorInFunction << "the general path's mapping or locate is wrong" << exit(FatalError);
         }
         Info<< "End" << endl;
         return 0;

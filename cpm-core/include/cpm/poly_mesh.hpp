@@ -95,6 +95,12 @@ class PolyMesh final : public CellLocator {
   // face it is most outside of, as OpenFOAM's findCell does from a seed;
   // falls back to the bucket search when the walk leaves the mesh.
   long cellOf(const double* p, long hint) const;
+  // The walk alone, from cell `start`, at most maxSteps faces: the cell
+  // holding p, or -1 with *exitFace the boundary face the walk left the
+  // mesh through (-1 when the step limit ended it). The coupling tells a
+  // point past a processor face (another rank's) from one outside the
+  // domain by that face's patch.
+  long walk(const double* p, std::size_t start, std::int64_t* exitFace, int maxSteps = 8) const;
   long cellOf(const double* p) const override { return cellOf(p, -1); }
 
   std::size_t bytes() const;

@@ -5,6 +5,7 @@
     same one fix cpm uses, so both sides map eps_s identically. The mesh must
     be that grid (a single-block blockMesh box, possibly decomposed): this
     class checks it and maps each local cell to its global grid index.
+    Any other mesh takes the general path (cpmPolyCoupling, DEM mode).
 \*---------------------------------------------------------------------------*/
 #ifndef cpmMeshGrid_H
 #define cpmMeshGrid_H
@@ -12,6 +13,8 @@
 #include "fvMesh.H"
 #include "cpm/grid.hpp"
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -22,9 +25,13 @@ class cpmMeshGrid
     cpm::Grid grid_;
     labelList globalIndex_;   // local cell -> global grid cell
 
-    static cpm::Grid gridOf(const fvMesh& mesh);
+    static cpm::Grid required(const fvMesh& mesh);
 
 public:
+    //- The uniform Cartesian grid the mesh is, or none, with what does not
+    //  match in `why` (collective)
+    static std::optional<cpm::Grid> uniformGrid(const fvMesh& mesh, std::string* why = nullptr);
+
     //- Fatal error (naming what does not match) unless the mesh is a
     //  uniform Cartesian grid aligned with the axes
     explicit cpmMeshGrid(const fvMesh& mesh);

@@ -15,13 +15,6 @@
 #include "cpm/mapping.hpp"
 #include "cpm/walls.hpp"
 
-namespace
-{
-// u_f (3), minus the explicit force per volume (3: grad p - div tau, without
-// grad p in face mode), eps_f, p in face mode or 0 (padding: 4 SSE2 pairs per cell)
-constexpr int kGas = 8;
-constexpr int kMapped = 8;    // V, K, K u (3), V u (3)
-}
 
 Foam::cpmParticleCloud::cpmParticleCloud
 (
@@ -40,10 +33,7 @@ Foam::cpmParticleCloud::cpmParticleCloud
     minVoidfraction_(settings_.lookupOrDefault<scalar>("minVoidfraction", 0.3)),
     logInterval_(settings_.lookupOrDefault<label>("logInterval", 10)),
     reachableWallFraction_(false),
-    grid_(mesh),
-    halo_(grid_),
     drag_(dragModel::New(settings_)),
-    voidFraction_(voidFractionModel::New(settings_, halo_.windowGrid())),
     restart_(mesh.time(), settings_),
     exchange_
     (
@@ -123,11 +113,13 @@ Foam::cpmParticleCloud::cpmParticleCloud
             << dtParticle << " s: set deltaT in system/controlDict to couplingInterval x the LIGGGHTS timestep"
             << exit(FatalIOError);
     }
+    chooseMesh();
     checkCpmGridIsMesh();
+    if (halo_.valid())
     {
         cpm::SubDomain sub;   // default: the whole grid
         exchange_->subDomain(sub);
-        halo_.plan(sub, 1);
+        halo_->plan(sub, 1);
     }
     initialParticles_ = exchange_->totalParticles();
     restart_.checkOutput(mesh.time(), initialParticles_, returnReduce(double(mesh.nCells()), sumOp<double>()));
@@ -176,9 +168,38 @@ Foam::cpmParticleCloud::cpmParticleCloud
         Info<< "cpmParticleCloud: resuming at t = " << mesh.time().timeName() << " s, particle step "
             << restart_.particleStep() << ", from " << file.c_str() << " (" << lostParticles_ << " lost before)" << endl;
     }
-    Info<< "cpmParticleCloud: modelType " << type << ", " << initialParticles_ << " particles, grid "
-        << grid_.grid().cells(0) << " x " << grid_.grid().cells(1) << " x " << grid_.grid().cells(2)
-        << ", " << particleSteps_ << " particle step(s) of " << dtParticle << " s per fluid step" << endl;
+    Info<< "cpmParticleCloud: modelType " << type << ", " << initialParticles_ << " particles, ";
+    if (grid_.valid())
+        Info<< "grid " << grid_->grid().cells(0) << " x " << grid_->grid().cells(1) << " x " << grid_->grid().cells(2);
+    else
+        Info<< poly_->summary().c_str();
+    Info<< ", " << particleSteps_ << " particle step(s) of " << dtParticle << " s per fluid step" << endl;
+}
+
+
+// The uniform grid's fast path, or (DEM mode) the general one on any mesh
+void Foam::cpmParticleCloud::chooseMesh()
+{
+    std::string why;
+    if (cpmMeshGrid::uniformGrid(mesh_, &why))
+    {
+        grid_.reset(new cpmMeshGrid(mesh_));
+        halo_.reset(new cpmGridHalo(grid_()));   // before the model: its window grid is the model's
+        voidFraction_ = voidFractionModel::New(settings_, halo_->windowGrid());
+        return;
+    }
+    const char* const needs = cpmMode() ? "fix cpm (particleMode cpm)"
+        : reachableWallFraction_ ? "solidsFractionAtWalls reachable"
+        : facePressureGradient_ ? "pressureGradientAtParticles face" : nullptr;
+    if (needs)
+    {
+        FatalErrorInFunction
+            << needs << " needs a uniform Cartesian mesh, and " << why.c_str() << ". particleMode dem with"
+            << " solidsFractionAtWalls fold and pressureGradientAtParticles cell runs on any mesh"
+            << " (docs/cpmFoam.md, \"Any mesh\")" << exit(FatalError);
+    }
+    poly_.reset(new cpmPolyCoupling(mesh_, settings_.lookupOrDefault<word>("voidFractionModel", "trilinear")));
+    Info<< "cpmParticleCloud: " << why.c_str() << ", so the coupling takes the general path" << endl;
 }
 
 
@@ -188,7 +209,7 @@ void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
     std::array<int, 3> cells;
     std::array<double, 3> lo, hi;
     if (!exchange_->cpmGrid(cells, lo, hi)) return;   // DEM script: no fix cpm
-    const cpm::Grid& g = grid_.grid();
+    const cpm::Grid& g = grid_->grid();
     bool same = true;
     for (int d = 0; d < 3; ++d)
     {
@@ -212,76 +233,12 @@ void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
 // is further outside its sub-domain than the margin, or a sub-domain moved.
 void Foam::cpmParticleCloud::followParticles()
 {
+    if (!halo_.valid()) return;   // the general path sends each atom where its cells are
     cpm::SubDomain sub;
     exchange_->subDomain(sub);
     localParticles atoms = exchange_->particles();
-    const int margin = halo_.marginNeeded(sub, atoms.size() ? atoms.position.at(0) : nullptr, atoms.size());
-    if (margin > 0) halo_.plan(sub, margin);
-}
-
-
-// A NaN or Inf stops the run at once (docs/cpmFoam.md, "Faults"): every rank
-// checks its window, and all stop with the first bad cell (global index).
-void Foam::cpmParticleCloud::checkGasFinite() const
-{
-    static const char* const names[kGas] =
-        {"U", "U", "U", "grad p (or div tau)", "grad p (or div tau)", "grad p (or div tau)", "voidfraction", "p"};
-    const auto bad = std::find_if_not(gasOnGrid_.begin(), gasOnGrid_.end(), [](double v) { return std::isfinite(v); });
-    label first = labelMax;
-    if (bad != gasOnGrid_.end())
-    {
-        const std::size_t k = std::size_t(bad - gasOnGrid_.begin());
-        first = label(kGas)*halo_.globalIndex(k/kGas) + label(k % kGas);
-    }
-    reduce(first, minOp<label>());
-    if (first == labelMax) return;
-    std::ostringstream what;
-    what << "non-finite gas field " << names[first % kGas] << " in grid cell " << first/kGas
-         << " (global index) before the particle step at t = " << mesh_.time().timeName()
-         << " s: the gas solver diverged (check the time step, the boundary conditions, minVoidfraction)";
-    stopWithFieldsWritten(what.str());
-}
-
-
-// Each rank checks its own atoms; the rank that has a bad one says which.
-void Foam::cpmParticleCloud::checkParticlesFinite()
-{
-    localParticles atoms = exchange_->particles();
-    label bad = 0;
-    for (std::size_t i = 0; i < atoms.size(); ++i)
-    {
-        const double* x = atoms.position.at(i);
-        const double* v = atoms.velocity.at(i);
-        bool finite = true;
-        for (int d = 0; d < 3; ++d) finite = finite && std::isfinite(x[d]) && std::isfinite(v[d]);
-        if (!finite && bad++ == 0)
-        {
-            Pout<< "cpmFoam: rank " << Pstream::myProcNo() << ": atom " << exchange_->atomId(i)
-                << " has position (" << x[0] << " " << x[1] << " " << x[2] << ") and velocity ("
-                << v[0] << " " << v[1] << " " << v[2] << ") after particle step " << exchange_->particleStep()
-                << endl;
-        }
-    }
-    const label badAnywhere = returnReduce(bad, sumOp<label>());
-    if (badAnywhere == 0) return;
-    const label firstRank = returnReduce(bad > 0 ? Pstream::myProcNo() : Pstream::nProcs(), minOp<label>());
-    std::ostringstream what;
-    what << badAnywhere << " particle(s) with a non-finite position or velocity after particle step "
-         << exchange_->particleStep() << " (t = " << mesh_.time().timeName() << " s), the first on rank "
-         << firstRank << " (its line above names the atom): check the particle time step and the forces";
-    stopWithFieldsWritten(what.str());
-}
-
-
-// What the run has goes to disk (the gas fields of this time, not a restart
-// pair: the particles may be bad), then every rank stops.
-void Foam::cpmParticleCloud::stopWithFieldsWritten(const std::string& what) const
-{
-    Time& runTime = const_cast<Time&>(mesh_.time());   // the fields are the solver's; writing them is all this does
-    runTime.writeNow();
-    FatalErrorInFunction
-        << what.c_str() << ". The gas fields of t = " << runTime.timeName() << " s are written for inspection;"
-        << " resume from the newest complete restart pair (Allrun --resume)" << exit(FatalError);
+    const int margin = halo_->marginNeeded(sub, atoms.size() ? atoms.position.at(0) : nullptr, atoms.size());
+    if (margin > 0) halo_->plan(sub, margin);
 }
 
 
@@ -319,28 +276,44 @@ void Foam::cpmParticleCloud::pushToParticles
         const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
         forAll(p, celli) gasLocal_[kGas*celli + 7] = rho*p[celli];
     }
-    // the window was fitted to these positions in the last mapToGrid()
-    // (nothing moves the atoms between it and this push)
-    halo_.toWindow(gasLocal_.data(), kGas, gasOnGrid_);
-    checkGasFinite();
-
-    const cpm::Grid& g = halo_.windowGrid();
-    const double* faceGradient[3] = {nullptr, nullptr, nullptr};
-    if (facePressureGradient_ && pressureForce_)
-    {
-        facePressureGradient(g);
-        pressureFaceGradient_.pointers(faceGradient);
-    }
     localParticles atoms = exchange_->particles();
-    for (std::size_t i = 0; i < atoms.size(); ++i)
+    const double* faceGradient[3] = {nullptr, nullptr, nullptr};
+    if (poly_.valid())   // the gas of each atom's cell, from the rank that holds it
     {
-        const cpm::ParticleStencil s = cpm::computeStencil(g, atoms.position.at(i));
-        double gas[kGas];
-        cpm::interpolateFixed<kGas>(g, s, gasOnGrid_.data(), gas);   // docs/model.md section 4
+        checkGasFinite();
+        gasAtAtoms_.resize(kGas*atoms.size());
+        outsideMesh_ = returnReduce(poly_->gasAtParticles(gasLocal_.data(), kGas, atoms.size(), gasAtAtoms_.data()),
+                                    sumOp<label>());
+    }
+    else
+    {
+        // the window was fitted to these positions in the last mapToGrid()
+        // (nothing moves the atoms between it and this push)
+        halo_->toWindow(gasLocal_.data(), kGas, gasOnGrid_);
+        checkGasFinite();
         if (facePressureGradient_ && pressureForce_)
         {
-            const cpm::Vec3 gradP = cpm::interpolateFaceVector(g, s, faceGradient);
-            for (direction d = 0; d < 3; ++d) gas[3 + d] += gradP[d];
+            facePressureGradient(halo_->windowGrid());
+            pressureFaceGradient_.pointers(faceGradient);
+        }
+    }
+    for (std::size_t i = 0; i < atoms.size(); ++i)
+    {
+        double gas[kGas];
+        if (poly_.valid())
+        {
+            std::copy_n(&gasAtAtoms_[kGas*i], kGas, gas);   // eps_f 0: in no cell, no drag below
+        }
+        else
+        {
+            const cpm::Grid& g = halo_->windowGrid();
+            const cpm::ParticleStencil s = cpm::computeStencil(g, atoms.position.at(i));
+            cpm::interpolateFixed<kGas>(g, s, gasOnGrid_.data(), gas);   // docs/model.md section 4
+            if (facePressureGradient_ && pressureForce_)
+            {
+                const cpm::Vec3 gradP = cpm::interpolateFaceVector(g, s, faceGradient);
+                for (direction d = 0; d < 3; ++d) gas[3 + d] += gradP[d];
+            }
         }
         const double* v = atoms.velocity.at(i);
         const double slip = std::sqrt
@@ -353,7 +326,7 @@ void Foam::cpmParticleCloud::pushToParticles
         in.diameter = 2.0*atoms.radius[i];
         in.fluid = fluid_;
         const double volume = cpm::sphereVolume(atoms.radius[i]);
-        double K = drag_->coefficient(volume, in);                     // docs/model.md section 3
+        double K = gas[6] > 0 ? drag_->coefficient(volume, in) : 0.0;   // docs/model.md section 3
         double* uf = atoms.fluidVelocity.at(i);
         double* force = atoms.explicitForce.at(i);
         for (direction d = 0; d < 3; ++d)
@@ -436,7 +409,7 @@ void Foam::cpmParticleCloud::mapToGrid
     for (std::size_t i = 0; i < n; ++i)
     {
         double* out = &perParticle_[kMapped*i];
-        if (!grid_.holds(atoms.position.at(i)))   // counted, not mapped
+        if (grid_.valid() && !grid_->holds(atoms.position.at(i)))   // counted, not mapped (the general path: its own count)
         {
             ++outside;
             std::fill(out, out + kMapped, 0.0);
@@ -453,22 +426,29 @@ void Foam::cpmParticleCloud::mapToGrid
             out[5 + d] = V*u[d];
         }
     }
-    outsideMesh_ = returnReduce(outside, sumOp<label>());
-    if (reachableWallFraction_ && wallFractionFactor_.empty()) reachableWallFactors(atoms);
-
-    cellSums_.assign(kMapped*halo_.windowCells(), 0.0);
-    voidFraction_->map
-    (
-        {atoms.position.data, n}, {atoms.radius.data, n}, perParticle_.data(), kMapped, cellSums_.data()
-    );
-    halo_.toOwners(cellSums_.data(), kMapped, ownerSums_);   // docs/parallel.md
-
-    const double Vcell = grid_.grid().cellVolume();
+    if (poly_.valid())
+    {
+        poly_->map({atoms.position.data, n}, {atoms.radius.data, n}, perParticle_.data(), kMapped, ownerSums_);
+    }
+    else
+    {
+        outsideMesh_ = returnReduce(outside, sumOp<label>());
+        if (reachableWallFraction_ && wallFractionFactor_.empty()) reachableWallFactors(atoms);
+        cellSums_.assign(kMapped*halo_->windowCells(), 0.0);
+        voidFraction_->map
+        (
+            {atoms.position.data, n}, {atoms.radius.data, n}, perParticle_.data(), kMapped, cellSums_.data()
+        );
+        halo_->toOwners(cellSums_.data(), kMapped, ownerSums_);   // docs/parallel.md
+    }
+    const scalarField& V = mesh_.V();
+    const double uniformVolume = grid_.valid() ? grid_->grid().cellVolume() : 0.0;
     const double rho = fluid_.density;
     scalarField& eps = voidfraction.primitiveFieldRef();
     forAll(eps, celli)
     {
         const double* s = &ownerSums_[kMapped*celli];
+        const double Vcell = grid_.valid() ? uniformVolume : V[celli];
         const double volume = wallFractionFactor_.empty() ? s[0] : s[0]*wallFractionFactor_[celli];
         eps[celli] = max(1.0 - volume/Vcell, minVoidfraction_);  // eq. 18, [choice] floor
         Ksl[celli] = s[1]/(Vcell*rho);                           // K_c / rho_f [1/s]
@@ -494,10 +474,10 @@ void Foam::cpmParticleCloud::reachableWallFactors(const localParticles& atoms)
     reduce(sums[1], sumOp<double>());
     if (!(sums[1] > 0)) return;   // no particles yet: the next mapping tries again
     const double reach = sums[0]/sums[1];
-    const cpm::Grid& whole = grid_.grid();
+    const cpm::Grid& whole = grid_->grid();
     std::vector<double> ones(whole.numCells(), 1.0), factor(whole.numCells());
     cpm::reachableFraction(whole, cpm::WallSet{}, reach, ones.data(), factor.data());   // every bound a particle wall
-    const labelList& global = grid_.globalIndex();
+    const labelList& global = grid_->globalIndex();
     wallFractionFactor_.resize(global.size());
     forAll(global, celli) wallFractionFactor_[celli] = factor[global[celli]];
     Info<< "cpmParticleCloud: solidsFractionAtWalls reachable: the gas sees eps_s over the reachable fraction"

@@ -25,6 +25,7 @@
 #include "fvCFD.H"
 #include "cpmMeshGrid.H"
 #include "cpmGridHalo.H"
+#include "cpmPolyCoupling.H"
 #include "dragModel.H"
 #include "voidFractionModel.H"
 #include "dataExchangeModel.H"
@@ -44,6 +45,12 @@ public:
     enum class ModelType { A, B };
 
 private:
+    // per cell, gas to particles: u_f (3), minus the explicit force per
+    // volume (3: grad p - div tau, without grad p in face mode), eps_f, p in
+    // face mode or 0 (padding: 4 SSE2 pairs per cell)
+    static constexpr int kGas = 8;
+    static constexpr int kMapped = 8;    // per particle, to the gas: V, K, K u (3), V u (3)
+
     const fvMesh& mesh_;
     const dictionary settings_;         // couplingProperties in cpmFoam's keywords
     ModelType modelType_;
@@ -53,10 +60,13 @@ private:
     cpm::FluidProperties fluid_;
     scalar minVoidfraction_;
     label logInterval_;
-    cpmMeshGrid grid_;
-    cpmGridHalo halo_;                  // before voidFraction_: its window grid is the models'
-    autoPtr<dragModel> drag_;
+    // the mesh: a uniform grid (the fast path: grid_, halo_, voidFraction_)
+    // or any other (poly_: DEM mode; docs/cpmFoam.md, "Any mesh")
+    autoPtr<cpmMeshGrid> grid_;
+    autoPtr<cpmGridHalo> halo_;
     autoPtr<voidFractionModel> voidFraction_;
+    autoPtr<cpmPolyCoupling> poly_;
+    autoPtr<dragModel> drag_;
     cpmRestart restart_;                // before exchange_: it names the file to resume from
     autoPtr<dataExchangeModel> exchange_;
     label particleSteps_;   // particle steps per coupling step
@@ -64,6 +74,7 @@ private:
     // Work buffers, kept between steps so that a step allocates nothing
     std::vector<double> gasLocal_;      // 8 per local cell: u_f, grad p - div tau [Pa/m], eps_f, p or 0
     std::vector<double> gasOnGrid_;     // the same on this rank's window of the grid
+    std::vector<double> gasAtAtoms_;    // the general path: the same per atom, from its cell
     std::vector<double> perParticle_;   // 8 per atom: V, K, K u, V u
     std::vector<double> cellSums_;      // 8 per window cell
     std::vector<double> ownerSums_;     // 8 per local cell: the totals
@@ -89,6 +100,7 @@ private:
     cpm::FaceVectorField pressureFaceGradient_;
     void facePressureGradient(const cpm::Grid& g);
 
+    void chooseMesh();
     void checkCpmGridIsMesh() const;
     void followParticles();
     void checkGasFinite() const;
@@ -124,7 +136,6 @@ public:
     {
         return modelType_ == ModelType::B ? vector(-buoyancy_/fluid_.density) : vector(Zero);
     }
-    const cpmMeshGrid& grid() const { return grid_; }
     dataExchangeModel& exchange() { return exchange_(); }
     double totalParticles() const { return exchange_->totalParticles(); }
 

@@ -1,0 +1,316 @@
+/*---------------------------------------------------------------------------*\
+    CFD-CPM: the coupling on any OpenFOAM mesh (see cpmPolyCoupling.H).
+\*---------------------------------------------------------------------------*/
+#include "cpmPolyCoupling.H"
+#include "processorPolyPatch.H"
+
+#include <algorithm>
+#include <sstream>
+
+namespace
+{
+// per atom sent: position (3), radius, its index on the sender, then its values
+constexpr int kAtomHead = 5;
+
+bool boxHolds(const double* box, const double* x, double grow)
+{
+    for (int d = 0; d < 3; ++d)
+    {
+        if (!(x[d] >= box[d] - grow && x[d] <= box[3 + d] + grow)) return false;
+    }
+    return true;
+}
+
+// One round of messages: sendBuffers[q] to rank q, what each rank sent here
+// into received (concatenated in rank order), with its per-rank counts
+void exchange
+(
+    MPI_Comm comm, const std::vector<std::vector<double>>& sendBuffers,
+    std::vector<double>& received, std::vector<int>& receivedCounts
+)
+{
+    const int nProcs = int(sendBuffers.size());
+    if (comm == MPI_COMM_NULL)   // one rank
+    {
+        received = sendBuffers[0];
+        receivedCounts.assign(1, int(received.size()));
+        return;
+    }
+    std::vector<int> sendCounts(nProcs), sendOffsets(nProcs), recvOffsets(nProcs);
+    receivedCounts.assign(nProcs, 0);
+    std::vector<double> flat;
+    for (int q = 0; q < nProcs; ++q)
+    {
+        sendCounts[q] = int(sendBuffers[q].size());
+        sendOffsets[q] = int(flat.size());
+        flat.insert(flat.end(), sendBuffers[q].begin(), sendBuffers[q].end());
+    }
+    MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receivedCounts.data(), 1, MPI_INT, comm);
+    int total = 0;
+    for (int q = 0; q < nProcs; ++q)
+    {
+        recvOffsets[q] = total;
+        total += receivedCounts[q];
+    }
+    received.resize(std::size_t(total));
+    MPI_Alltoallv
+    (
+        flat.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE,
+        received.data(), receivedCounts.data(), recvOffsets.data(), MPI_DOUBLE, comm
+    );
+}
+}
+
+
+cpm::PolyMeshData Foam::cpmPolyCoupling::dataOf(const fvMesh& mesh)
+{
+    cpm::PolyMeshData data;
+    const pointField& points = mesh.points();
+    data.points.reserve(3*points.size());
+    for (const point& p : points) data.points.insert(data.points.end(), {p.x(), p.y(), p.z()});
+    const faceList& faces = mesh.faces();
+    data.faceStart.reserve(faces.size() + 1);
+    data.faceStart.push_back(0);
+    for (const face& f : faces)
+    {
+        for (const label p : f) data.facePoints.push_back(p);
+        data.faceStart.push_back(std::int64_t(data.facePoints.size()));
+    }
+    data.owner.assign(mesh.faceOwner().begin(), mesh.faceOwner().end());
+    data.neighbour.assign(mesh.faceNeighbour().begin(), mesh.faceNeighbour().end());
+    return data;
+}
+
+
+Foam::cpmPolyCoupling::cpmPolyCoupling(const fvMesh& mesh, const word& model)
+:
+    mesh_(mesh),
+    cells_(dataOf(mesh)),
+    parts_(Parts::Divided),
+    comm_(MPI_COMM_NULL)
+{
+    if (model == "centre") parts_ = Parts::Centre;
+    else if (model != "divided")
+    {
+        FatalErrorInFunction
+            << "voidFractionModel " << model << " does not run on this mesh, which is not a uniform Cartesian"
+            << " grid: use centre or divided (CFDEM's models; trilinear needs the uniform grid)" << exit(FatalError);
+    }
+    processorFace_.assign(cells_.numFaces() - cells_.numInternalFaces(), 0);
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (!isA<processorPolyPatch>(patch)) continue;
+        for (label f = 0; f < patch.size(); ++f) processorFace_[patch.start() + f - mesh.nInternalFaces()] = 1;
+    }
+    const double mine[6] =
+        {cells_.lo()[0], cells_.lo()[1], cells_.lo()[2], cells_.hi()[0], cells_.hi()[1], cells_.hi()[2]};
+    if (Pstream::parRun())
+    {
+        MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+        int nProcs = 1;
+        MPI_Comm_size(comm_, &nProcs);
+        rankBoxes_.resize(6*std::size_t(nProcs));
+        MPI_Allgather(mine, 6, MPI_DOUBLE, rankBoxes_.data(), 6, MPI_DOUBLE, comm_);
+    }
+    else
+    {
+        rankBoxes_.assign(mine, mine + 6);
+    }
+}
+
+
+Foam::cpmPolyCoupling::~cpmPolyCoupling()
+{
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (comm_ != MPI_COMM_NULL && !finalized) MPI_Comm_free(&comm_);
+}
+
+
+// Part m of a particle of radius r at x: x + r/2 (m%3 - 1, m/3%3 - 1, m/9 - 1)
+// (divided), or the centre itself (centre: one part)
+void Foam::cpmPolyCoupling::partPosition(const double* x, double r, int m, double* p) const
+{
+    const double a = parts_ == Parts::Centre ? 0.0 : 0.5*r;
+    p[0] = x[0] + a*(m % 3 - 1);
+    p[1] = x[1] + a*((m/3) % 3 - 1);
+    p[2] = x[2] + a*(m/9 - 1);
+}
+
+
+// The exact mapping takes three rounds of messages. (1) Each atom goes to
+// the ranks whose cells' box, grown by its radius, holds it; each finds its
+// own cells of the atom's centre and parts. (2) They tell the sender which
+// they hold. (3) The sender gives each part to one rank (the first that
+// holds it: a part on a shared face is mapped once), and the parts that no
+// rank holds (beyond a wall) to the rank of the centre's cell, or, with the
+// centre in no cell, maps nothing (CFDEM's divided). The receivers then add
+// them up. No assumption on the domain's shape: the volume is conserved to
+// round-off on any mesh and decomposition (cpmCouplingCheck -checkPolyMapping).
+void Foam::cpmPolyCoupling::map
+(
+    cpm::ConstVec3View x, cpm::ConstScalarView radii, const double* values, int ncomp,
+    std::vector<double>& ownerSums
+)
+{
+    const int nProcs = int(rankBoxes_.size()/6);
+    const int nParts = parts_ == Parts::Centre ? 1 : 27;
+    const int record = kAtomHead + ncomp;
+    std::vector<std::vector<double>> send(nProcs);
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        for (int q = 0; q < nProcs; ++q)
+        {
+            if (!boxHolds(&rankBoxes_[6*std::size_t(q)], x.at(i), radii[i])) continue;
+            std::vector<double>& out = send[q];
+            out.insert(out.end(), x.at(i), x.at(i) + 3);
+            out.push_back(radii[i]);
+            out.push_back(double(i));
+            out.insert(out.end(), values + std::size_t(ncomp)*i, values + std::size_t(ncomp)*(i + 1));
+        }
+    }
+    exchange(comm_, send, received_, recvCounts_);   // round 1
+    int me = 0;
+    if (comm_ != MPI_COMM_NULL) MPI_Comm_rank(comm_, &me);
+    hint_.resize(x.size(), -1);
+
+    const std::size_t nReceived = received_.size()/std::size_t(record);
+    fromRank_.resize(nReceived);
+    fromIndex_.resize(nReceived);
+    centreCell_.resize(nReceived);
+    partCell_.resize(27*nReceived);
+    for (auto& out : send) out.clear();
+    std::size_t k = 0;
+    for (int q = 0; q < nProcs; ++q)
+    {
+        for (int m = 0; m < recvCounts_[q]/record; ++m, ++k)
+        {
+            const double* in = &received_[k*std::size_t(record)];
+            const std::int64_t index = std::int64_t(in[4]);
+            const long centre = cells_.cellOf(in, q == me ? hint_[std::size_t(index)] : -1);
+            if (q == me) hint_[std::size_t(index)] = centre;
+            fromRank_[k] = q;
+            fromIndex_[k] = index;
+            centreCell_[k] = centre;
+            double held = 0;   // bit m: part m is in one of this rank's cells
+            for (int part = 0; part < nParts; ++part)
+            {
+                double p[3];
+                partPosition(in, in[3], part, p);
+                const long c = part == 13 || nParts == 1 ? centre : cells_.cellOf(p, centre);
+                partCell_[27*k + part] = c;
+                if (c >= 0) held += double(1L << part);
+            }
+            send[q].insert(send[q].end(), {double(index), double(k), held, centre >= 0 ? 1.0 : 0.0});
+        }
+    }
+    std::vector<double> replies;
+    std::vector<int> counts;
+    exchange(comm_, send, replies, counts);   // round 2: what each rank holds
+
+    // the sender's choice: per atom, the rank of each part and of the centre
+    std::vector<int> partRank(std::size_t(nParts)*x.size(), -1), centreRank(x.size(), -1);
+    std::vector<std::int64_t> centreRecord(x.size(), -1);
+    struct Claim { int rank; std::int64_t record, atom; long held; };
+    std::vector<Claim> claims;
+    std::size_t r = 0;
+    for (int q = 0; q < nProcs; ++q)
+    {
+        for (int m = 0; m < counts[q]/4; ++m, r += 4)
+        {
+            const Claim c{q, std::int64_t(replies[r + 1]), std::int64_t(replies[r]), long(replies[r + 2])};
+            claims.push_back(c);
+            for (int part = 0; part < nParts; ++part)
+            {
+                int& owner = partRank[std::size_t(nParts)*c.atom + part];
+                if ((c.held >> part & 1) && owner < 0) owner = q;
+            }
+            if (replies[r + 3] > 0 && centreRank[c.atom] < 0)
+            {
+                centreRank[c.atom] = q;
+                centreRecord[c.atom] = c.record;
+            }
+        }
+    }
+    for (auto& out : send) out.clear();
+    for (const Claim& c : claims)
+    {
+        if (centreRank[c.atom] < 0) continue;   // centred in no cell: counted, not mapped
+        double mine = 0, beyondWall = 0;
+        for (int part = 0; part < nParts; ++part)
+        {
+            const int owner = partRank[std::size_t(nParts)*c.atom + part];
+            if (owner == c.rank) mine += double(1L << part);
+            if (owner < 0 && centreRank[c.atom] == c.rank) beyondWall += 1;
+        }
+        const bool centreHere = centreRank[c.atom] == c.rank && centreRecord[c.atom] == c.record;
+        send[c.rank].insert(send[c.rank].end(), {double(c.record), mine, beyondWall, centreHere ? 1.0 : 0.0});
+    }
+    std::vector<double> orders;
+    exchange(comm_, send, orders, counts);   // round 3: what each rank maps
+
+    ownerSums.assign(std::size_t(ncomp)*cells_.numCells(), 0.0);
+    std::fill(centreCell_.begin(), centreCell_.end(), -1);   // from here: -1 unless this rank answers the gas
+    const double share = 1.0/nParts;
+    for (std::size_t o = 0; o + 4 <= orders.size(); o += 4)
+    {
+        const std::size_t rec = std::size_t(orders[o]);
+        const long mine = long(orders[o + 1]);
+        const double* v = &received_[rec*std::size_t(record) + kAtomHead];
+        auto add = [&](long cell, double weight)
+        {
+            for (int c = 0; c < ncomp; ++c) ownerSums[std::size_t(ncomp)*cell + c] += weight*v[c];
+        };
+        for (int part = 0; part < nParts; ++part)
+        {
+            if (mine >> part & 1) add(partCell_[27*rec + part], share);
+        }
+        if (orders[o + 3] > 0)
+        {
+            const long centre = partCell_[27*rec + (nParts == 1 ? 0 : 13)];
+            centreCell_[rec] = centre;
+            if (orders[o + 2] > 0) add(centre, share*orders[o + 2]);   // parts beyond a wall (CFDEM)
+        }
+    }
+}
+
+
+Foam::label Foam::cpmPolyCoupling::gasAtParticles
+(
+    const double* gasLocal, int ncomp, std::size_t atoms, double* perAtom
+)
+{
+    const int nProcs = int(rankBoxes_.size()/6);
+    std::vector<std::vector<double>> send(nProcs);
+    for (std::size_t k = 0; k < centreCell_.size(); ++k)
+    {
+        if (centreCell_[k] < 0) continue;
+        std::vector<double>& out = send[fromRank_[k]];
+        out.push_back(double(fromIndex_[k]));
+        const double* g = gasLocal + std::size_t(ncomp)*std::size_t(centreCell_[k]);
+        out.insert(out.end(), g, g + ncomp);
+    }
+    std::vector<double> received;
+    std::vector<int> counts;
+    exchange(comm_, send, received, counts);
+    std::fill(perAtom, perAtom + std::size_t(ncomp)*atoms, 0.0);
+    std::vector<char> found(atoms, 0);
+    for (std::size_t r = 0; r + ncomp < received.size() + 1; r += std::size_t(ncomp) + 1)
+    {
+        const std::size_t i = std::size_t(received[r]);
+        if (i >= atoms || found[i]) continue;   // a cell on a shared face: the first rank's
+        found[i] = 1;
+        std::copy(&received[r + 1], &received[r + 1] + ncomp, perAtom + std::size_t(ncomp)*i);
+    }
+    return label(std::count(found.begin(), found.end(), 0));
+}
+
+
+std::string Foam::cpmPolyCoupling::summary() const
+{
+    std::ostringstream s;
+    s << returnReduce(label(cells_.numCells()), sumOp<label>()) << " polyhedral cells ("
+      << (parts_ == Parts::Centre ? "centre" : "divided") << " void fraction, the gas at a particle from its"
+      << " cell), " << rankBoxes_.size()/6 << " rank(s)";
+    return s.str();
+}
