@@ -130,7 +130,10 @@ def main():
     for row in rows[:: max(1, len(rows) // 8)]:
         tt, u, p, e, kh = row
         print(f"| {tt:.4f} | {u:.4f} | {p:.2f} | {e:.2f} | {100 * (p / e - 1):+.1f}% | {kh:.2f} | {100 * (p / kh - 1):+.1f}% |")
-    print(f"fixed bed {args.fixed[0]:g}-{args.fixed[1]:g} s: largest |dp / Ergun - 1| {100 * worst:.1f}% (tolerance 5%)")
+    mean_e = np.mean([r[2] / r[3] - 1 for r in rows])
+    mean_kh = np.mean([r[2] / r[4] - 1 for r in rows])
+    print(f"fixed bed {args.fixed[0]:g}-{args.fixed[1]:g} s ({len(rows)} steps): dp / Ergun - 1 {100 * mean_e:+.1f}% on the mean,"
+          f" largest |.| {100 * worst:.1f}% (tolerance 5%); dp / Koch-Hill - 1 {100 * mean_kh:+.1f}% on the mean")
     print(f"fluidised {args.fluidised[0]:g}-{args.fluidised[1]:g} s: mean dp {fluidised:.2f} Pa, buoyant weight over A "
           f"{weight:.2f} Pa ({100 * (fluidised / weight - 1):+.1f}%; tolerance 4%)")
     sys.exit(0 if worst <= 0.05 and abs(fluidised / weight - 1) <= 0.04 else 1)
