@@ -1,6 +1,8 @@
 // cpm-core: velocity Verlet with implicit drag (docs/model.md section 8).
 #include "cpm/integrator.hpp"
 
+#include <algorithm>
+
 namespace cpm {
 
 Vec3 implicitDragHalfKick(const Vec3& v, const Vec3& nonDragForce, double k, const Vec3& uf, double mass, double dt) {
@@ -43,16 +45,19 @@ void drift(Vec3View position, ConstVec3View velocity, double dt) {
 }
 
 std::size_t halfKickAndDrift(const ParticleArrays& p, const ParticleForcing& f, double dt, const Grid* grid,
-                             const WallSet* walls) {
+                             const WallSet* walls, double* largestSpeedSquared) {
   const HalfKick kick{p, f, dt};
   std::size_t collisions = 0;
+  double largest = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     kick(i);   // Table 2, step 1
     double* r = p.position.at(i);
     double* v = p.velocity.at(i);
     for (int a = 0; a < 3; ++a) r[a] += dt * v[a];   // step 2
+    largest = std::max(largest, v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (walls) collisions += applyWallsToParticle(*grid, *walls, r, v, p.radius[i]);   // section 9
   }
+  if (largestSpeedSquared) *largestSpeedSquared = largest;
   return collisions;
 }
 

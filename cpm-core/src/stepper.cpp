@@ -88,7 +88,8 @@ void Stepper::sortByHomeCell(std::size_t n) {
 
 std::size_t Stepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing, bool withWalls) {
   ensureCapacity(p.size());
-  return halfKickAndDrift(p, forcing, options_.dt, &grid_, withWalls ? &driftWalls_ : nullptr);   // Table 2, steps 1-2
+  return halfKickAndDrift(p, forcing, options_.dt, &grid_, withWalls ? &driftWalls_ : nullptr,
+                          &largestDriftSpeedSquared_);   // Table 2, steps 1-2
 }
 
 void Stepper::accumulate(const ParticleArrays& p) {

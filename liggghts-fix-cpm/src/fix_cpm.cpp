@@ -487,8 +487,10 @@ void FixCPM::updateGlobalOutput(long limited, long walls, std::size_t limitedFac
   double global[7];
   MPI_Allreduce(local, global, 7, MPI_DOUBLE, MPI_SUM, world);
   reportLostAtoms(bigint(global[6]));
-  if (halo_->parallel()) MPI_Allreduce(MPI_IN_PLACE, &maxEps, 1, MPI_DOUBLE, MPI_MAX, world);
-  maxEpsS_ = maxEps;
+  double most[2] = {maxEps, stepper_->largestDriftSpeed() * update->dt};   // the longest step of an atom [m]
+  if (halo_->parallel()) MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_DOUBLE, MPI_MAX, world);
+  maxEpsS_ = most[0];
+  reportStepsLongerThanACell(most[1]);
   meanTheta_ = global[3] > 0.0 ? global[2] / global[3] : 0.0;
   limitedCorrections_ = global[0];
   wallCollisions_ = global[1];

@@ -109,6 +109,8 @@ class FixCPM : public Fix {
   void checkTimeStepPositive();
   void checkInitialPacking();
   void reportLostAtoms(bigint present);
+  void reportStepsLongerThanACell(double longestStep);
+  bigint stepsLongerThanACell_ = 0;   // steps in which an atom moved more than the smallest cell
   void stopIfAnyRankFailed(const std::string &failure);
   void checkCouplingProperties();
   void checkParticlesInsideGrid();

@@ -127,6 +127,25 @@ void FixCPM::reportLostAtoms(bigint present)
   atomsPresent_ = present;   // also when a fix inserts atoms
 }
 
+// During a run, a step that moved an atom further than a cell: the state
+// has gone numerically unstable there (a particle shot out of the bed),
+// which no check at the start can see. A warning in the log, the first
+// time and every 1000th such step after, never silent.
+void FixCPM::reportStepsLongerThanACell(double longestStep)
+{
+  double minCell = 1e300;
+  for (int d = 0; d < 3; ++d) minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+  if (!(longestStep > minCell)) return;   // also a NaN: the cell-sum check stops the run on it
+  if (stepsLongerThanACell_++ % 1000 != 0 || comm->me != 0) return;
+  char msg[320];
+  snprintf(msg, sizeof msg,
+           "fix cpm: step " BIGINT_FORMAT ": an atom moved %g m in one step (%g m/s), more than the smallest cell "
+           "(%g m); " BIGINT_FORMAT " such step(s) in this run so far: the particle state is numerically unstable "
+           "(docs/fix_cpm.md, \"Checks\")",
+           update->ntimestep, longestStep, longestStep / update->dt, minCell, stepsLongerThanACell_);
+  error->warning(FLERR, msg);
+}
+
 // LIGGGHTS takes any timestep; the stepper's kicks need a positive one.
 void FixCPM::checkTimeStepPositive()
 {
@@ -156,11 +175,18 @@ void FixCPM::checkStepMovesLessThanACell()
   MPI_Allreduce(&mine, &largest, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   MPI_Bcast(&worst[1], 1, MPI_DOUBLE, largest.rank, world);
   if (!(largest.value > minCell)) return;
-  char msg[320];
-  snprintf(msg, sizeof msg,
-           "fix cpm: timestep %g s is too large: atom %.0f moves %g m in one step (v dt + a dt^2), more than the "
-           "smallest cell (%g m); a CPM step must move particles a fraction of a cell (the paper's beds: 2e-4 s)",
-           dt, worst[1], largest.value, minCell);
+  char msg[400];
+  if (update->beginstep > 0)   // a state a run made (a restart, a later run)
+    snprintf(msg, sizeof msg,
+             "fix cpm: at step " BIGINT_FORMAT ", the start of this run, atom %.0f moves %g m in one step (v dt + a "
+             "dt^2, %g m/s), more than the smallest cell (%g m): the state this run goes on from is numerically "
+             "unstable (a particle shot out of the bed), or the time step %g s is larger than the one that made it",
+             update->ntimestep, worst[1], largest.value, largest.value / dt, minCell, dt);
+  else
+    snprintf(msg, sizeof msg,
+             "fix cpm: timestep %g s is too large: atom %.0f moves %g m in one step (v dt + a dt^2), more than the "
+             "smallest cell (%g m); a CPM step must move particles a fraction of a cell (the paper's beds: 2e-4 s)",
+             dt, worst[1], largest.value, minCell);
   error->all(FLERR, msg);
 }
 

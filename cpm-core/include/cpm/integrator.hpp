@@ -38,9 +38,11 @@ void drift(Vec3View position, ConstVec3View velocity, double dt);
 // arithmetic per particle as the separate calls):
 // halfKick then drift (Table 2 steps 1-2), with walls (not nullptr) each
 // particle's wall collisions (section 9) right after its drift; returns
-// their number ...
+// their number, and (largestSpeedSquared not nullptr) the largest |v|^2 of
+// the drift there, for fix cpm's check of steps longer than a cell ...
 std::size_t halfKickAndDrift(const ParticleArrays& particles, const ParticleForcing& forcing, double dt,
-                             const Grid* grid = nullptr, const WallSet* walls = nullptr);
+                             const Grid* grid = nullptr, const WallSet* walls = nullptr,
+                             double* largestSpeedSquared = nullptr);
 // ... and step 5 after copying each v(t+dt/2) to velocityBefore (3 per particle).
 void recordAndHalfKick(const ParticleArrays& particles, const ParticleForcing& forcing, double dt,
                        double* velocityBefore);

@@ -17,6 +17,7 @@
 // with n particles) a step with at most n particles does no heap allocation.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -139,6 +140,8 @@ class Stepper {
   // Safeguards of the last finalise(): cells capped by maxViscousDiffusionNumber,
   // face components cut by ViscousLimit::Stick.
   std::size_t viscousCappedCells() const { return viscousCapped_; }
+  // The largest particle speed of the last beginStep's drift [m/s]
+  double largestDriftSpeed() const { return std::sqrt(largestDriftSpeedSquared_); }
   std::size_t viscousLimitedFaces() const { return viscousLimitedFaces_; }
   std::size_t wallFrictionBounded() const { return wallFrictionBounded_; }
   const ImplicitPackingReport& implicitPackingReport() const { return packingReport_; }
@@ -172,6 +175,7 @@ class Stepper {
   CollisionFieldStorage collisionFields_;
   CellBox counted_;
   std::size_t viscousCapped_ = 0;
+  double largestDriftSpeedSquared_ = 0.0;
   std::size_t viscousLimitedFaces_ = 0;
   std::size_t wallFrictionBounded_ = 0;
   WallSet driftWalls_, updateWalls_;        // options_.walls as the impacts after the drift and after
