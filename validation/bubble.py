@@ -12,7 +12,7 @@ the jet edges. Particles are written every 0.025 s.
 
     bubble.py run OUT [--case centre wall pair] [--mode cpm dem] [--cpm 'fix cpm keywords']
                       [--label NAME] [--jobs 2] [--jet-velocity 5] [--jet-time 0.05]
-    bubble.py report OUT [--markdown]
+    bubble.py report OUT [--markdown] [--paths]
 
 `run` makes OUT/<label>-<case>/ with validation/run-part.sh (a finished run
 is not run again). `report` tracks each bubble from the depth-averaged
@@ -214,6 +214,8 @@ def main():
     p = sub.add_parser("report")
     p.add_argument("out", type=Path)
     p.add_argument("--markdown", action="store_true")
+    p.add_argument("--paths", action="store_true",
+                   help="also every frame's bubbles after the injection: height, position across the width, diameter")
     args = ap.parse_args()
     if args.command == "run":
         JET_VELOCITY, JET_TIME = args.jet_velocity, args.jet_time
@@ -226,7 +228,13 @@ def main():
     rows = []
     for meta in sorted(args.out.glob("*/run.json")):
         info = json.loads(meta.read_text())
-        res = summarise(track(meta.parent / "run", info["mode"]), info["case"])
+        tracked = track(meta.parent / "run", info["mode"])
+        if args.paths:
+            print(f"== {meta.parent.name}")
+            for t, bs in tracked:
+                print(f"{t:.3f} " + " ".join(f"[h {100 * b.height:.1f} y {100 * b.width_pos:.1f} d {100 * b.diameter:.1f}]"
+                                             for b in bs))
+        res = summarise(tracked, info["case"])
         res.update(info)
         rows.append(res)
     (args.out / "bubbles.json").write_text(json.dumps(rows, indent=1))
