@@ -351,14 +351,13 @@ if(TARGET cpmFoam)
   # non-orthogonal cells; CFDEM's divided void fraction on them) against Ergun
   # with the bed's mean voidage (8640 beads of 1.14 mm in the mesh's 1.8369e-5 m^3);
   # on 2 ranks by scotch, so LIGGGHTS' sub-domains are not OpenFOAM's
-  foreach(np 1 2)
-    set(_decompose "")
-    if(np GREATER 1)
-      set(_decompose "decompose=scotch")
-    endif()
-    coupled_test(coupled_packed_bed_cylinder_np${np} ${np} packedBedCylinder "inletVelocity=0.05 ${_decompose}"
-      "grep -q 'so the coupling takes the general path' log.cpmFoam && grep -q 'outside the mesh 0)' log.cpmFoam && ${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 --d 1.14e-3 --eps-s 0.36488 --L 0.06 --rtol 0.05 && ${CHECK_COUPLED} continuity log.cpmFoam")
-  endforeach()
+  # ; and 2 ranks map the particles to the same voidfraction as 1, to round-off
+  set(_cyl_check "grep -q 'so the coupling takes the general path' log.cpmFoam && grep -q 'outside the mesh 0)' log.cpmFoam && ${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 --d 1.14e-3 --eps-s 0.36488 --L 0.06 --rtol 0.05 && ${CHECK_COUPLED} continuity log.cpmFoam")
+  coupled_test(coupled_packed_bed_cylinder_np1 1 packedBedCylinder "inletVelocity=0.05" "${_cyl_check}" SETUP cylinder_np1)
+  coupled_test(coupled_packed_bed_cylinder_np2 2 packedBedCylinder "inletVelocity=0.05 decompose=scotch"
+    "${_cyl_check} && WM_PROJECT_DIR=\${WM_PROJECT_DIR:-/usr/share/openfoam} reconstructPar -latestTime > log.reconstructPar 2>&1 \
+     && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py foam 0.2/voidfraction ${TEST_WORK}/coupled_packed_bed_cylinder_np1/CFD/0.2/voidfraction --rtol 1e-12"
+    REQUIRES cylinder_np1)
 
   # (2) fixed packed bed: pressure drop vs Ergun at three flow rates
   set(_ergun "--d 1.14e-3 --eps-s 0.397177 --L 0.1 --rtol 0.05")

@@ -5,6 +5,10 @@
       every cell value of every field in two fix cpm cell files agrees to
       rtol, relative to the field's largest magnitude (so cells near zero
       are judged against the field's scale, not their own).
+  compare_runs.py foam A_FIELD B_FIELD [--rtol 1e-12]
+      an OpenFOAM field (its internalField, scalar or vector: the same cell
+      order, e.g. a reconstructed parallel run beside a serial one) agrees
+      to rtol, relative to its largest magnitude.
   compare_runs.py thermo LOG_A LOG_B --column NAME [--from STEP] [--rtol R] [--sigmas K]
       the time average of a thermo column over steps >= STEP agrees to R
       (relative), or within K standard errors of the difference (from block
@@ -12,6 +16,7 @@
 Only the standard library is used.
 """
 import argparse
+import re
 import sys
 
 from cpm_logs import read_vtk, thermo_column
@@ -33,6 +38,27 @@ def compare_vtk(a, b, rtol):
     if worst_all > rtol:
         sys.exit(f"compare_runs.py: FAILED: largest relative difference {worst_all:.3e} > {rtol:g}")
     print(f"compare_runs.py: OK, largest relative difference {worst_all:.3e} <= {rtol:g}")
+
+
+def foam_values(path):
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\((.*?)\n\)\s*;", text, re.S)
+    if not m:
+        sys.exit(f"compare_runs.py: {path}: no nonuniform internalField")
+    numbers = [float(x) for x in re.findall(r"[-+0-9.eE]+", m.group(3).replace("(", " ").replace(")", " "))]
+    return int(m.group(2)), numbers
+
+
+def compare_foam(a, b, rtol):
+    (na, va), (nb, vb) = foam_values(a), foam_values(b)
+    if na != nb or len(va) != len(vb):
+        sys.exit(f"compare_runs.py: {a}: {na} cells, {b}: {nb}")
+    scale = max(max(abs(x) for x in va), max(abs(x) for x in vb), 1e-300)
+    worst = max(abs(x - y) for x, y in zip(va, vb)) / scale
+    print(f"{a} vs {b}: {na} cells, max |a-b| / max|a| = {worst:.3e} (scale {scale:.6g})")
+    if worst > rtol:
+        sys.exit(f"compare_runs.py: FAILED: largest relative difference {worst:.3e} > {rtol:g}")
+    print(f"compare_runs.py: OK, largest relative difference {worst:.3e} <= {rtol:g}")
 
 
 def block_standard_error(values, blocks=5):
@@ -66,7 +92,7 @@ def compare_thermo(a, b, column, first_step, rtol, sigmas):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("mode", choices=["vtk", "thermo"])
+    p.add_argument("mode", choices=["vtk", "foam", "thermo"])
     p.add_argument("a")
     p.add_argument("b")
     p.add_argument("--rtol", type=float, default=1e-10)
@@ -77,6 +103,8 @@ def main():
     args = p.parse_args()
     if args.mode == "vtk":
         compare_vtk(args.a, args.b, args.rtol)
+    elif args.mode == "foam":
+        compare_foam(args.a, args.b, args.rtol)
     else:
         if not args.column:
             p.error("thermo needs --column")
