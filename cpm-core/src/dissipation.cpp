@@ -185,7 +185,7 @@ void collisionalPressure(const DissipationOptions& o, const CellFields& cells, i
     if (!(eps > 0.0) || !(theta > 0.0)) continue;
     // rho_p eps_s^2 = (rho_p eps_s) eps_s with the mapped bulk density; g0 bounded
     // where it diverges (the packing pressure of section 6 takes over there)
-    const double g0 = std::min(radialDistribution(o.g0Stress, eps, o.epsMax), 1e6);
+    const double g0 = std::min(radialDistribution(o.g0Stress, eps, o.epsMax), o.g0StressMax);
     pressure[c] = 2.0 * (1.0 + o.restitution) * cells.bulkDensity[c] * eps * g0 * theta;   // header, d2
   }
 }
@@ -197,7 +197,7 @@ void collisionalViscosity(const DissipationOptions& o, const CellFields& cells, 
     const double theta = unbiasedFluctuationTheta(cells.fluctuationTheta[c], cells.count[c], minParticlesForGradient);
     viscosity[c] = 0.0;
     if (!(eps > 0.0) || !(theta > 0.0)) continue;
-    const double g0 = std::min(radialDistribution(o.g0Stress, eps, o.epsMax), 1e6);
+    const double g0 = std::min(radialDistribution(o.g0Stress, eps, o.epsMax), o.g0StressMax);
     viscosity[c] = 0.8 * (1.0 + o.restitution) * cells.bulkDensity[c] * eps * g0 * o.particleDiameter *
                    std::sqrt(theta / M_PI);   // header, d3
   }

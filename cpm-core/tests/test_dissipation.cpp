@@ -297,6 +297,33 @@ TEST(CollisionalPressure, IsTheCollisionalPartOfKineticTheory) {
   EXPECT_EQ(pc[1], 0.0);
 }
 
+// Lun's g0 diverges at eps_max: above it p_c is g0_stress_max's, and
+// continuous across eps_max from the side where Lun's g0 reaches the bound
+// (the jump of the old 1e6 cap was what shot particles out of the bed,
+// docs/model.md 7d).
+TEST(CollisionalPressure, BoundedAboveEpsMaxByG0StressMax) {
+  const std::vector<double> eps = {0.60, 0.63, 0.6399, 0.65, 0.80};
+  CellFields cells(eps.size());
+  cells.epsS = eps;
+  cells.bulkDensity.resize(eps.size());
+  for (std::size_t c = 0; c < eps.size(); ++c) cells.bulkDensity[c] = eps[c] * 2526.0;
+  cells.fluctuationTheta.assign(eps.size(), 1e-4);
+  cells.count.assign(eps.size(), 1.0);
+  DissipationOptions o;
+  o.g0Stress = RadialDistribution::Lun;
+  o.epsMax = 0.64;
+  std::vector<double> oldCap(eps.size()), bounded(eps.size());
+  collisionalPressure(o, cells, 4, oldCap.data());   // default: the cap of every earlier run
+  EXPECT_GT(oldCap[3], 1e5);                           // the cliff: 1e5 Pa above eps_max
+  o.g0StressMax = 300.0;
+  collisionalPressure(o, cells, 4, bounded.data());
+  const double perG0 = 2.0 * (1.0 + o.restitution) * 1e-4;   // p_c / (rho_b eps g0)
+  EXPECT_NEAR(bounded[0], oldCap[0], 1e-12 * oldCap[0]);      // below the bound: Lun's (g0(0.60) = 112)
+  for (std::size_t c = 2; c < eps.size(); ++c)
+    EXPECT_NEAR(bounded[c], perG0 * cells.bulkDensity[c] * eps[c] * 300.0, 1e-9 * bounded[c]) << eps[c];
+  EXPECT_LT(bounded[3] / bounded[2], 1.04);   // across eps_max: no jump, only eps_s^2's growth
+}
+
 }  // namespace
 }  // namespace cpm
 

@@ -199,6 +199,8 @@ const std::map<std::string, Handler>& handlers() {
        [](ArgReader& r, FixCpmOptions& o) {
          o.radialDistributionStress = r.choice("radial distribution", cpm::radialDistributionNames());
        }},
+      {"g0_stress_max",
+       [](ArgReader& r, FixCpmOptions& o) { o.g0StressMax = r.numberIn("g0 (largest)", 1.0, HUGE_VAL, false, true); }},
       {"friction", [](ArgReader& r, FixCpmOptions& o) { o.friction = r.numberIn("mu", 0.0, HUGE_VAL, false, true); }},
       {"friction_law",
        [](ArgReader& r, FixCpmOptions& o) { o.frictionLaw = r.choice("friction law", cpm::frictionLawNames()); }},
@@ -267,6 +269,7 @@ void checkKeywordsOfSelectedModels(const std::vector<std::string>& given, const 
       {"restitution_eff", "dissipation collisional, or a collisional_pressure or collisional_viscosity", intraCell},
       {"g0", "dissipation collisional, or a collisional_pressure or collisional_viscosity", intraCell},
       {"g0_stress", "a collisional_pressure or collisional_viscosity other than none", collisionalStress},
+      {"g0_stress_max", "a collisional_pressure or collisional_viscosity other than none", collisionalStress},
   };
   for (const OwnedKeyword& k : owned) {
     if (std::find(given.begin(), given.end(), k.keyword) == given.end() || k.selected(o)) continue;

@@ -70,6 +70,7 @@ struct FixCpmOptions {
   std::string radialDistributionStress = "carnahan_starling";   // g0_stress: of p_c and mu_c   // g0: carnahan_starling | lun
   double friction = 0.0;                // particle-particle mu (DEM's coefficientFriction), for e_eff
   std::string frictionLaw = "dem";      // e_eff from e and mu: dem (measured) | jenkins_zhang
+  double g0StressMax = 1e6;             // g0_stress_max: the largest g0 of p_c and mu_c
   double restitutionEff = -1.0;         // e_eff of section 7d; < 0: from restitution and friction
 
   std::array<WallOptions, NUM_WALL_FACES> walls{};

@@ -35,6 +35,7 @@ cpm::StepperOptions toStepperOptions(const FixCpmOptions& o, double dt, const Pa
   s.dissipation.viscosity = cpm::collisionalViscosityFromName(o.collisionalViscosity);
   s.dissipation.g0 = cpm::radialDistributionFromName(o.radialDistribution);
   s.dissipation.g0Stress = cpm::radialDistributionFromName(o.radialDistributionStress);
+  s.dissipation.g0StressMax = o.g0StressMax;
   s.dissipation.restitution =
       o.restitutionEff >= 0.0 ? o.restitutionEff
                             : cpm::effectiveRestitution(o.restitution, o.friction,

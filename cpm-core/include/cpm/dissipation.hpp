@@ -103,6 +103,10 @@ struct DissipationOptions {
   double restitution = 0.97;         // e_eff (friction included)
   RadialDistribution g0 = RadialDistribution::CarnahanStarling;        // of the dissipation rate (d1)
   RadialDistribution g0Stress = RadialDistribution::CarnahanStarling;  // of p_c and mu_c (d2, d3)
+  // The largest g0 of p_c and mu_c (docs/model.md 7d, d2): Lun's diverges at
+  // eps_max; 1e6 is the numerical cap every earlier run used, a value from
+  // DEM's measured contact pressure bounds it physically (g0_stress_max)
+  double g0StressMax = 1e6;
   double epsMax = 0.64;              // for RadialDistribution::Lun
   double particleDiameter = 2.5e-3;  // d [m]
 };
