@@ -226,7 +226,7 @@ std::string describe(const FixCpmOptions& o) {
     << o.correction << ' ' << o.relativeVelocity << ' ' << o.wallFriction << ' ' << o.wallFraction << ' '
     << o.wallGradient << ' ' << o.packing << ' ' << o.dissipation << ' ' << o.fluctuationReference << ' '
     << o.collisionalPressure << ' ' << o.collisionalViscosity << ' ' << o.radialDistribution << ' '
-    << o.radialDistributionStress << ' ' << o.friction << ' ' << o.frictionLaw << ' ' << o.restitutionEff << ' '
+    << o.radialDistributionStress << ' ' << o.g0StressMax << ' ' << o.friction << ' ' << o.frictionLaw << ' ' << o.restitutionEff << ' '
     << o.coupled << ' ' << o.vtkEvery;
   for (const auto& w : o.walls) s << ' ' << w.restitution << ' ' << w.friction << ' ' << w.tangentialRestitution;
   return s.str();
@@ -246,7 +246,7 @@ TEST(FixCpmDocPage, KeywordsAndDefaultsAreTheParsers) {
   // the keywords of a part of the model need that part selected, in both lines
   const auto context = [](const std::string& keyword) -> std::string {
     if (keyword.rfind("hc_", 0) == 0) return " stress hc";
-    if (keyword == "g0_stress") return " collisional_pressure kinetic";
+    if (keyword == "g0_stress" || keyword == "g0_stress_max") return " collisional_pressure kinetic";
     for (const char* k : {"dissipation_reference", "friction", "friction_law", "g0"})
       if (keyword == k) return " dissipation collisional";
     return "";
