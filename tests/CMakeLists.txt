@@ -358,6 +358,10 @@ if(TARGET cpmFoam)
     "${_cyl_check} && WM_PROJECT_DIR=\${WM_PROJECT_DIR:-/usr/share/openfoam} reconstructPar -latestTime > log.reconstructPar 2>&1 \
      && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py foam 0.2/voidfraction ${TEST_WORK}/coupled_packed_bed_cylinder_np1/CFD/0.2/voidfraction --rtol 1e-12"
     REQUIRES cylinder_np1)
+  # a particle script without the mesh's curved wall: the particles beyond it are counted and said, the run goes on
+  coupled_test(coupled_poly_particles_outside_mesh 1 packedBedCylinder
+    "inletVelocity=0.05 endTime=0.01 edit=DEM/in.liggghts_fixed:s/cylinder\\ z\\ 0\\ 0\\ 0.0094/cylinder\\ z\\ 0\\ 0\\ 0.0100/"
+    "grep -q 'particle(s) are in no cell of the mesh at t = 0.001 s: they are inside LIGGGHTS' log.cpmFoam && grep -q 'outside the mesh 384)' log.cpmFoam")
 
   # (2) fixed packed bed: pressure drop vs Ergun at three flow rates
   set(_ergun "--d 1.14e-3 --eps-s 0.397177 --L 0.1 --rtol 0.05")

@@ -284,6 +284,7 @@ void Foam::cpmParticleCloud::pushToParticles
         gasAtAtoms_.resize(kGas*atoms.size());
         outsideMesh_ = returnReduce(poly_->gasAtParticles(gasLocal_.data(), kGas, atoms.size(), gasAtAtoms_.data()),
                                     sumOp<label>());
+        warnParticlesOutsideMesh();
     }
     else
     {

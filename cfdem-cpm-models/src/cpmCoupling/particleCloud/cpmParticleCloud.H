@@ -104,6 +104,8 @@ private:
     void checkCpmGridIsMesh() const;
     void followParticles();
     void checkGasFinite() const;
+    label outsideWarned_ = 0;           // the most particles outside the mesh said so far
+    void warnParticlesOutsideMesh();
     void checkParticlesFinite();
     void stopWithFieldsWritten(const std::string& what) const;
     void pushToParticles(const volVectorField& U, const volVectorField& gradp, const volScalarField& voidfraction);

@@ -75,3 +75,19 @@ void Foam::cpmParticleCloud::stopWithFieldsWritten(const std::string& what) cons
         << what.c_str() << ". The gas fields of t = " << runTime.timeName() << " s are written for inspection;"
         << " resume from the newest complete restart pair (Allrun --resume)" << exit(FatalError);
 }
+
+
+// The general path: a particle in no cell is between the mesh's walls and
+// LIGGGHTS' box, where no gas is (a wall the mesh has and the particle
+// script does not). Said when the count first reaches a new high, never silent.
+void Foam::cpmParticleCloud::warnParticlesOutsideMesh()
+{
+    if (outsideMesh_ <= outsideWarned_) return;
+    outsideWarned_ = outsideMesh_;
+    WarningInFunction
+        << outsideMesh_ << " particle(s) are in no cell of the mesh at t = " << mesh_.time().timeName()
+        << " s: they are inside LIGGGHTS' box but outside the mesh's walls, so they get no drag and are not mapped."
+        << " Give the particle script the mesh's walls (for a cylinder: fix wall/gran ... primitive zcylinder R 0 0;"
+        << " a mesh's own surface: fix mesh/surface with the patch's STL), or insert the particles inside them"
+        << endl;
+}
