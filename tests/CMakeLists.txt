@@ -358,6 +358,10 @@ if(TARGET cpmFoam)
     "${_cyl_check} && WM_PROJECT_DIR=\${WM_PROJECT_DIR:-/usr/share/openfoam} reconstructPar -latestTime > log.reconstructPar 2>&1 \
      && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py foam 0.2/voidfraction ${TEST_WORK}/coupled_packed_bed_cylinder_np1/CFD/0.2/voidfraction --rtol 1e-12"
     REQUIRES cylinder_np1)
+  # a graded block (cells 3 times longer at the top) takes the general path too: Ergun as on the uniform box
+  coupled_test(coupled_packed_bed_graded 1 packedBed
+    "inletVelocity=0.05 edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/ edit=CFD/constant/couplingProperties:s/trilinear/divided/"
+    "grep -q 'so the coupling takes the general path' log.cpmFoam && ${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 --d 1.14e-3 --eps-s 0.397177 --L 0.1 --rtol 0.05")
   # a particle script without the mesh's curved wall: the particles beyond it are counted and said, the run goes on
   coupled_test(coupled_poly_particles_outside_mesh 1 packedBedCylinder
     "inletVelocity=0.05 endTime=0.01 edit=DEM/in.liggghts_fixed:s/cylinder\\ z\\ 0\\ 0\\ 0.0094/cylinder\\ z\\ 0\\ 0\\ 0.0100/"
