@@ -82,6 +82,16 @@ PolyMesh::PolyMesh(PolyMeshData data) : data_(std::move(data)) {
     Eigen::Map<Vec3>(faceArea_.data() + 3 * f) = 0.5 * sumN;
   }
 
+  faceNormal_.assign(3 * nFaces, 0.0);
+  facePlane_.assign(nFaces, 0.0);
+  for (std::size_t f = 0; f < nFaces; ++f) {
+    const double area = faceArea(f).norm();
+    if (!(area > 0.0)) invalid("face " + std::to_string(f) + " has no area");
+    const Vec3 n = faceArea(f) / area;
+    Eigen::Map<Vec3>(faceNormal_.data() + 3 * f) = n;
+    facePlane_[f] = n.dot(faceCentre(f));
+  }
+
   // Cell -> faces (compressed rows, in face order).
   cellFaceStart_.assign(nCells + 1, 0);
   for (std::size_t f = 0; f < nFaces; ++f) {
@@ -182,12 +192,11 @@ PolyMesh::PolyMesh(PolyMeshData data) : data_(std::move(data)) {
 // The largest signed distance of p outside c's face planes (<= 0: inside
 // every one), and the face it is for.
 double PolyMesh::outsideDistance(std::size_t c, const double* p, std::int64_t* worstFace) const {
-  const Eigen::Map<const Vec3> x(p);
   double worst = -std::numeric_limits<double>::max();
   for (const std::int64_t* f = cellFacesBegin(c); f != cellFacesEnd(c); ++f) {
-    const Vec3 area = faceArea(*f);
+    const double* n = faceNormal_.data() + 3 * *f;
     const double sign = data_.owner[*f] == static_cast<std::int64_t>(c) ? 1.0 : -1.0;
-    const double d = sign * area.dot(x - faceCentre(*f)) / area.norm();
+    const double d = sign * (n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - facePlane_[*f]);
     if (d > worst) {
       worst = d;
       if (worstFace) *worstFace = *f;
@@ -246,7 +255,7 @@ long PolyMesh::cellOf(const double* p, long hint) const {
 std::size_t PolyMesh::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return b(data_.points) + b(data_.faceStart) + b(data_.facePoints) + b(data_.owner) + b(data_.neighbour) +
-         b(faceCentre_) + b(faceArea_) + b(cellCentre_) + b(cellVolume_) + b(cellSize_) + b(cellFaceStart_) +
+         b(faceCentre_) + b(faceArea_) + b(faceNormal_) + b(facePlane_) + b(cellCentre_) + b(cellVolume_) + b(cellSize_) + b(cellFaceStart_) +
          b(cellFaces_) + b(bucketStart_) + b(bucketCells_);
 }
 

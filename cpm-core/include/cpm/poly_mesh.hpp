@@ -90,6 +90,10 @@ class PolyMesh final : public CellLocator {
   // tile space without gaps or overlaps up to the tolerance, which is
   // 1e-9 of the cell's size (a point on a shared face is in both).
   bool contains(std::size_t c, const double* p) const;
+  // How deep p lies inside c: the smallest distance to c's face planes
+  // (negative outside one). A ball of that radius about p is in c by the
+  // same face-plane test, so a particle's parts within it need no search.
+  double insideDepth(std::size_t c, const double* p) const { return -outsideDistance(c, p, nullptr); }
   // The cell holding p, or -1 when no cell does (outside the mesh). Starts
   // at `hint` (a cell, e.g. the particle's last one) and walks across the
   // face it is most outside of, as OpenFOAM's findCell does from a seed;
@@ -111,6 +115,7 @@ class PolyMesh final : public CellLocator {
 
   PolyMeshData data_;
   std::vector<double> faceCentre_, faceArea_, cellCentre_, cellVolume_, cellSize_;
+  std::vector<double> faceNormal_, facePlane_;   // unit normal (3) and n . C_f per face: the face-plane test
   std::vector<std::int64_t> cellFaceStart_, cellFaces_;
   Vec3 lo_, hi_;
   // Buckets: a uniform lattice over the bounding box, each listing the

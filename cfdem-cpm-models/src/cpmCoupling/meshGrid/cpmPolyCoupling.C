@@ -5,6 +5,7 @@
 #include "processorPolyPatch.H"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace
@@ -193,8 +194,18 @@ void Foam::cpmPolyCoupling::map
             fromIndex_[k] = index;
             centreCell_[k] = centre;
             double held = 0;   // bit m: part m is in one of this rank's cells
+            // parts within the centre cell's inside depth are in it (the same
+            // face-plane test): most particles of a mesh coarser than them
+            const bool allInCentre = centre >= 0 && nParts > 1
+                && cells_.insideDepth(std::size_t(centre), in) >= std::sqrt(3.0)*0.5*in[3]*(1 + 1e-12);
             for (int part = 0; part < nParts; ++part)
             {
+                if (allInCentre)
+                {
+                    partCell_[27*k + part] = centre;
+                    held += double(1L << part);
+                    continue;
+                }
                 double p[3];
                 partPosition(in, in[3], part, p);
                 const long c = part == 13 || nParts == 1 ? centre : cells_.cellOf(p, centre);
