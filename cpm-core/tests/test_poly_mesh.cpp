@@ -165,6 +165,32 @@ TEST(PolyMesh, LocatesPointsInCurvedAndGradedCells) {
   }
 }
 
+// A ball of the inside depth's radius about a point is in the point's cell
+// (what lets the divided mapping skip the search of a particle's parts).
+TEST(PolyMesh, BallOfTheInsideDepthIsInTheCell) {
+  const PolyMesh mesh(hexMesh(10, 10, 5, cylinder(10, 5, 0.05, 0.1)));
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int n = 0; n < 500; ++n) {
+    const std::size_t c = static_cast<std::size_t>(unit(rng) * mesh.numCells()) % mesh.numCells();
+    const std::int64_t* f = mesh.cellFacesBegin(c) + static_cast<int>(unit(rng) * 6) % 6;
+    const Vec3 x = mesh.cellCentre(c) + 0.9 * unit(rng) * (mesh.faceCentre(*f) - mesh.cellCentre(c));
+    const double depth = mesh.insideDepth(c, x.data());
+    ASSERT_GT(depth, 0.0);
+    for (int k = 0; k < 20; ++k) {
+      Vec3 dir(normal(rng), normal(rng), normal(rng));
+      const Vec3 y = x + 0.999 * depth * dir.normalized();
+      EXPECT_TRUE(mesh.contains(c, y.data()));
+    }
+    // and a point of another cell is less deep than 0 in this one
+    const double beyond[3] = {mesh.faceCentre(*f)[0] + 0.01 * (mesh.faceCentre(*f) - mesh.cellCentre(c))[0],
+                              mesh.faceCentre(*f)[1] + 0.01 * (mesh.faceCentre(*f) - mesh.cellCentre(c))[1],
+                              mesh.faceCentre(*f)[2] + 0.01 * (mesh.faceCentre(*f) - mesh.cellCentre(c))[2]};
+    EXPECT_LT(mesh.insideDepth(c, beyond), 0.0);
+  }
+}
+
 TEST(PolyMesh, PointsOutsideTheMeshAreInNoCell) {
   const PolyMesh mesh(hexMesh(10, 10, 5, cylinder(10, 5, 0.05, 0.1)));
   // outside the curved wall but inside the bounding box (near the square's corner), above the top, NaN
