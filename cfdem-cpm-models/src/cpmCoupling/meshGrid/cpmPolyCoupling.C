@@ -154,6 +154,11 @@ void Foam::cpmPolyCoupling::map
     std::vector<double>& ownerSums
 )
 {
+    if (comm_ == MPI_COMM_NULL)
+    {
+        mapOnOneRank(x, radii, values, ncomp, ownerSums);
+        return;
+    }
     const int nProcs = int(rankBoxes_.size()/6);
     const int nParts = parts_ == Parts::Centre ? 1 : 27;
     const int record = kAtomHead + ncomp;
@@ -286,11 +291,76 @@ void Foam::cpmPolyCoupling::map
 }
 
 
+// One rank: the three rounds of map() with no messages, in the same order
+// of additions (so the same sums to the last bit as the general code on
+// one rank would give), and no per-step buffers
+void Foam::cpmPolyCoupling::mapOnOneRank
+(
+    cpm::ConstVec3View x, cpm::ConstScalarView radii, const double* values, int ncomp,
+    std::vector<double>& ownerSums
+)
+{
+    const int nParts = parts_ == Parts::Centre ? 1 : 27;
+    const double share = 1.0/nParts;
+    hint_.resize(x.size(), -1);
+    fromRank_.assign(x.size(), 0);
+    fromIndex_.resize(x.size());
+    centreCell_.resize(x.size());
+    ownerSums.assign(std::size_t(ncomp)*cells_.numCells(), 0.0);
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        const double* at = x.at(i);
+        const long centre = cells_.cellOf(at, hint_[i]);
+        hint_[i] = centre;
+        fromIndex_[i] = std::int64_t(i);
+        centreCell_[i] = centre;
+        if (centre < 0) continue;   // counted, not mapped
+        const double* v = values + std::size_t(ncomp)*i;
+        auto add = [&](long cell, double weight)
+        {
+            for (int c = 0; c < ncomp; ++c) ownerSums[std::size_t(ncomp)*cell + c] += weight*v[c];
+        };
+        const bool allInCentre = nParts > 1
+            && cells_.insideDepth(std::size_t(centre), at) >= std::sqrt(3.0)*0.5*radii[i]*(1 + 1e-12);
+        double beyondWall = 0;
+        for (int part = 0; part < nParts; ++part)
+        {
+            long cell = centre;
+            if (!allInCentre && part != 13 && nParts > 1)
+            {
+                double p[3];
+                partPosition(at, radii[i], part, p);
+                cell = cells_.cellOf(p, centre);
+            }
+            if (cell >= 0) add(cell, share);
+            else beyondWall += 1;
+        }
+        if (beyondWall > 0) add(centre, share*beyondWall);   // parts beyond a wall (CFDEM)
+    }
+}
+
+
 Foam::label Foam::cpmPolyCoupling::gasAtParticles
 (
     const double* gasLocal, int ncomp, std::size_t atoms, double* perAtom
 )
 {
+    if (comm_ == MPI_COMM_NULL)   // each atom's own centre cell, from mapOnOneRank
+    {
+        label outside = 0;
+        for (std::size_t i = 0; i < atoms; ++i)
+        {
+            const long c = i < centreCell_.size() ? centreCell_[i] : -1;
+            if (c < 0)
+            {
+                std::fill(perAtom + std::size_t(ncomp)*i, perAtom + std::size_t(ncomp)*(i + 1), 0.0);
+                ++outside;
+                continue;
+            }
+            std::copy_n(gasLocal + std::size_t(ncomp)*std::size_t(c), ncomp, perAtom + std::size_t(ncomp)*i);
+        }
+        return outside;
+    }
     const int nProcs = int(rankBoxes_.size()/6);
     std::vector<std::vector<double>> send(nProcs);
     for (std::size_t k = 0; k < centreCell_.size(); ++k)

@@ -62,6 +62,11 @@ private:
     //- The rank's own cell of part x of a particle whose centre is in
     //  `centre` here (-1: not this rank's), or of a particle centred elsewhere
     void partPosition(const double* x, double r, int m, double* p) const;
+    void mapOnOneRank
+    (
+        cpm::ConstVec3View x, cpm::ConstScalarView radii, const double* values, int ncomp,
+        std::vector<double>& ownerSums
+    );
 
 public:
     //- `model`: CFDEM's voidFractionModel name (centre or divided; a
