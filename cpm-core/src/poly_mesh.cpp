@@ -242,8 +242,7 @@ long PolyMesh::walk(const double* p, std::size_t start, std::int64_t* exitFace, 
   return -1;
 }
 
-long PolyMesh::cellOf(const double* p, long hint) const {
-  if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) return -1;
+long PolyMesh::cellOf(const double* p, long hint) const {   // a NaN: -1 from both walk and search
   if (hint >= 0 && static_cast<std::size_t>(hint) < numCells()) {
     std::int64_t exitFace;   // a few steps for a particle that moved less than a cell
     const long c = walk(p, static_cast<std::size_t>(hint), &exitFace);

@@ -191,9 +191,7 @@ void FixCPM::resolveGridBounds()
 void FixCPM::useCellSizeForAtomSorting()
 {
   if (atom->sortfreq <= 0) return;   // sorting switched off by the user
-  double minCell = 1e300;
-  for (int d = 0; d < 3; ++d)
-    minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+  const double minCell = smallestCellSize();
   char freq[32], bin[32];   // %.17g: std::to_string's %f would print a sub-micron cell as 0
   snprintf(freq, sizeof freq, "%d", atom->sortfreq);
   snprintf(bin, sizeof bin, "%.17g", minCell);

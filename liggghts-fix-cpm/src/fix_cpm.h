@@ -18,6 +18,7 @@ FixStyle(cpm,FixCPM)
 #ifndef LMP_FIX_CPM_H
 #define LMP_FIX_CPM_H
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -59,6 +60,13 @@ class FixCPM : public Fix {
   // coupling's check that the CPM grid is the CFD mesh.
   const double *gridLo() const { return gridLo_; }
   const double *gridHi() const { return gridHi_; }
+  // The smallest cell extent of the grid [m] (the checks' and the sort bin's length)
+  double smallestCellSize() const
+  {
+    double h = 1e300;
+    for (int d = 0; d < 3; ++d) h = std::min(h, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+    return h;
+  }
 
   // Wall seconds spent in each phase of the fix since it was created, for
   // the coupling's log and bench/speed.sh (docs/fix_cpm.md, "Timing").

@@ -133,8 +133,7 @@ void FixCPM::reportLostAtoms(bigint present)
 // time and every 1000th such step after, never silent.
 void FixCPM::reportStepsLongerThanACell(double longestStep)
 {
-  double minCell = 1e300;
-  for (int d = 0; d < 3; ++d) minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+  const double minCell = smallestCellSize();
   if (!(longestStep > minCell)) return;   // also a NaN: the cell-sum check stops the run on it
   if (stepsLongerThanACell_++ % 1000 != 0 || comm->me != 0) return;
   char msg[320];
@@ -160,8 +159,7 @@ void FixCPM::checkTimeStepPositive()
 // step moves particles a fraction of a cell; the paper's 2e-4 s).
 void FixCPM::checkStepMovesLessThanACell()
 {
-  double minCell = 1e300;
-  for (int d = 0; d < 3; ++d) minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+  const double minCell = smallestCellSize();
   const double dt = update->dt;
   double worst[2] = {0.0, 0.0};   // the largest step and its atom
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -267,8 +265,7 @@ void FixCPM::checkParticleSizes()
              all[1] >= 0.0 ? std::fabs(2.0 * all[1]) : std::fabs(all[2]));
     error->all(FLERR, msg);
   }
-  double minCell = 1e300;
-  for (int d = 0; d < 3; ++d) minCell = std::min(minCell, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
+  const double minCell = smallestCellSize();
   if (2.0 * all[0] > minCell) {
     snprintf(msg, sizeof msg,
              "fix cpm: particle diameter %g is larger than the smallest cell size %g; use fewer cells",

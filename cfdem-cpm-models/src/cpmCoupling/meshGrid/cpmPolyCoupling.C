@@ -139,6 +139,33 @@ void Foam::cpmPolyCoupling::partPosition(const double* x, double r, int m, doubl
 }
 
 
+// This rank's cell of each part of a particle at x of radius r centred in
+// `centre` (-1: in none of this rank's cells), or -1 per part. Parts within
+// the centre cell's inside depth are in it by the same face-plane test, so
+// most particles of a mesh coarser than them need no search at all.
+void Foam::cpmPolyCoupling::locateParts(const double* x, double r, long centre, long* partCell) const
+{
+    if (parts_ == Parts::Centre)
+    {
+        partCell[0] = centre;
+        return;
+    }
+    const bool allInCentre =
+        centre >= 0 && cells_.insideDepth(std::size_t(centre), x) >= std::sqrt(3.0)*0.5*r*(1 + 1e-12);
+    for (int part = 0; part < 27; ++part)
+    {
+        if (allInCentre || part == 13)
+        {
+            partCell[part] = centre;
+            continue;
+        }
+        double p[3];
+        partPosition(x, r, part, p);
+        partCell[part] = cells_.cellOf(p, centre);
+    }
+}
+
+
 // The exact mapping takes three rounds of messages. (1) Each atom goes to
 // the ranks whose cells' box, grown by its radius, holds it; each finds its
 // own cells of the atom's centre and parts. (2) They tell the sender which
@@ -199,23 +226,10 @@ void Foam::cpmPolyCoupling::map
             fromIndex_[k] = index;
             centreCell_[k] = centre;
             double held = 0;   // bit m: part m is in one of this rank's cells
-            // parts within the centre cell's inside depth are in it (the same
-            // face-plane test): most particles of a mesh coarser than them
-            const bool allInCentre = centre >= 0 && nParts > 1
-                && cells_.insideDepth(std::size_t(centre), in) >= std::sqrt(3.0)*0.5*in[3]*(1 + 1e-12);
+            locateParts(in, in[3], centre, &partCell_[27*k]);
             for (int part = 0; part < nParts; ++part)
             {
-                if (allInCentre)
-                {
-                    partCell_[27*k + part] = centre;
-                    held += double(1L << part);
-                    continue;
-                }
-                double p[3];
-                partPosition(in, in[3], part, p);
-                const long c = part == 13 || nParts == 1 ? centre : cells_.cellOf(p, centre);
-                partCell_[27*k + part] = c;
-                if (c >= 0) held += double(1L << part);
+                if (partCell_[27*k + part] >= 0) held += double(1L << part);
             }
             send[q].insert(send[q].end(), {double(index), double(k), held, centre >= 0 ? 1.0 : 0.0});
         }
@@ -320,19 +334,12 @@ void Foam::cpmPolyCoupling::mapOnOneRank
         {
             for (int c = 0; c < ncomp; ++c) ownerSums[std::size_t(ncomp)*cell + c] += weight*v[c];
         };
-        const bool allInCentre = nParts > 1
-            && cells_.insideDepth(std::size_t(centre), at) >= std::sqrt(3.0)*0.5*radii[i]*(1 + 1e-12);
+        long partCell[27];
+        locateParts(at, radii[i], centre, partCell);
         double beyondWall = 0;
         for (int part = 0; part < nParts; ++part)
         {
-            long cell = centre;
-            if (!allInCentre && part != 13 && nParts > 1)
-            {
-                double p[3];
-                partPosition(at, radii[i], part, p);
-                cell = cells_.cellOf(p, centre);
-            }
-            if (cell >= 0) add(cell, share);
+            if (partCell[part] >= 0) add(partCell[part], share);
             else beyondWall += 1;
         }
         if (beyondWall > 0) add(centre, share*beyondWall);   // parts beyond a wall (CFDEM)

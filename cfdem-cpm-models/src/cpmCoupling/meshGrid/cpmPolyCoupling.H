@@ -62,6 +62,7 @@ private:
     //- The rank's own cell of part x of a particle whose centre is in
     //  `centre` here (-1: not this rank's), or of a particle centred elsewhere
     void partPosition(const double* x, double r, int m, double* p) const;
+    void locateParts(const double* x, double r, long centre, long* partCell) const;
     void mapOnOneRank
     (
         cpm::ConstVec3View x, cpm::ConstScalarView radii, const double* values, int ncomp,
