@@ -30,13 +30,7 @@ void exchange
     std::vector<double>& received, std::vector<int>& receivedCounts
 )
 {
-    const int nProcs = int(sendBuffers.size());
-    if (comm == MPI_COMM_NULL)   // one rank
-    {
-        received = sendBuffers[0];
-        receivedCounts.assign(1, int(received.size()));
-        return;
-    }
+    const int nProcs = int(sendBuffers.size());   // several ranks: one rank maps without messages
     std::vector<int> sendCounts(nProcs), sendOffsets(nProcs), recvOffsets(nProcs);
     receivedCounts.assign(nProcs, 0);
     std::vector<double> flat;
@@ -204,7 +198,7 @@ void Foam::cpmPolyCoupling::map
     }
     exchange(comm_, send, received_, recvCounts_);   // round 1
     int me = 0;
-    if (comm_ != MPI_COMM_NULL) MPI_Comm_rank(comm_, &me);
+    MPI_Comm_rank(comm_, &me);
     hint_.resize(x.size(), -1);
 
     const std::size_t nReceived = received_.size()/std::size_t(record);
