@@ -11,6 +11,7 @@ add_library(cpm_core STATIC
   src/collision.cpp
   src/dissipation.cpp
   src/walls.cpp
+  src/surface_walls.cpp
   src/integrator.cpp
   src/stepper.cpp
   src/packing.cpp

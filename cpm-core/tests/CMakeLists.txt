@@ -9,6 +9,7 @@ add_executable(cpm_core_tests
   test_dissipation.cpp
   test_drag.cpp
   test_walls.cpp
+  test_surface_walls.cpp
   test_wall_models.cpp
   test_packing.cpp
   test_integrator.cpp

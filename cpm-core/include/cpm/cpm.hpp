@@ -11,5 +11,6 @@
 #include "cpm/packing.hpp"
 #include "cpm/stepper.hpp"
 #include "cpm/stress.hpp"
+#include "cpm/surface_walls.hpp"
 #include "cpm/views.hpp"
 #include "cpm/walls.hpp"
