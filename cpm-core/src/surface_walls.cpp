@@ -1,6 +1,7 @@
 // cpm-core: hard-sphere walls of any shape (docs/model.md section 9).
 #include "cpm/surface_walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -151,6 +152,44 @@ std::size_t applySurfaceWalls(const std::vector<SurfaceWall>& walls, const Parti
   for (std::size_t i = 0; i < p.size(); ++i)
     impacts += applySurfaceWallsToParticle(walls, p.position.at(i), p.velocity.at(i), p.radius[i]);
   return impacts;
+}
+
+std::vector<double> reachableFractions(const PolyMesh& mesh, const std::vector<SurfaceWall>& walls, double reach,
+                                       int samplesPerAxis) {
+  if (samplesPerAxis < 1) throw std::invalid_argument("cpm: reachableFractions needs at least 1 sample per axis");
+  const auto reachable = [&](const Vec3& p) {
+    for (const SurfaceWall& wall : walls)
+      if (wall.parameters.enabled && nearestContact(wall, p).distance < reach) return false;
+    return true;
+  };
+  const bool vertexTestExact = std::none_of(walls.begin(), walls.end(), [](const SurfaceWall& w) {
+    return w.parameters.enabled && w.shape == SurfaceShape::Triangles;
+  });
+  std::vector<double> fraction(mesh.numCells(), 1.0);
+  for (std::size_t c = 0; c < mesh.numCells(); ++c) {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    bool allVerticesReachable = true;
+    for (const std::int64_t* f = mesh.cellFacesBegin(c); f != mesh.cellFacesEnd(c); ++f)
+      for (const std::int64_t* i = mesh.facePointsBegin(*f); i != mesh.facePointsEnd(*f); ++i) {
+        const Vec3 x = mesh.point(static_cast<std::size_t>(*i));
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+        if (allVerticesReachable && !reachable(x)) allVerticesReachable = false;
+      }
+    if (allVerticesReachable && vertexTestExact) continue;   // f = 1
+    std::size_t inside = 0, inReach = 0;
+    for (int k = 0; k < samplesPerAxis; ++k)
+      for (int j = 0; j < samplesPerAxis; ++j)
+        for (int i = 0; i < samplesPerAxis; ++i) {
+          const Vec3 s((i + 0.5) / samplesPerAxis, (j + 0.5) / samplesPerAxis, (k + 0.5) / samplesPerAxis);
+          const Vec3 p = lo + s.cwiseProduct(hi - lo);
+          if (!mesh.contains(c, p.data())) continue;
+          ++inside;
+          if (reachable(p)) ++inReach;
+        }
+    fraction[c] = inside > 0 ? static_cast<double>(inReach) / static_cast<double>(inside) : 1.0;
+  }
+  return fraction;
 }
 
 }  // namespace cpm

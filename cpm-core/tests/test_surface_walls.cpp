@@ -10,6 +10,7 @@
 
 #include "cpm/grid.hpp"
 #include "cpm/surface_walls.hpp"
+#include "poly_mesh_fixtures.hpp"
 
 namespace cpm {
 namespace {
@@ -198,6 +199,72 @@ TEST(SurfaceWalls, PrimitiveWallNamesWhatIsWrong) {
   const SurfaceWall y = primitiveWall("ycylinder", {0.02, 0.1, 0.3});
   EXPECT_EQ(y.axis, 1);
   EXPECT_NEAR(nearestContact(y, Vec3(0.1, 5.0, 0.31)).distance, 0.01, 1e-15);   // centre (x 0.1, z 0.3)
+}
+
+TEST(SurfaceWalls, ReachableFractionOfBoxCellsIsTheProductOfTheirWallLayers) {
+  // A 3 x 4 x 5 box of 5 mm cells in six planes: a wall layer keeps
+  // 1 - reach/h of its width, a corner cell the product (walls.hpp's
+  // reachableFraction, analytic on the uniform grid).
+  const double h = 0.005;
+  const PolyMesh mesh(test::hexMesh(3, 4, 5, [&](double i, double j, double k) { return Vec3(h * i, h * j, h * k); }));
+  std::vector<SurfaceWall> planes;
+  const int n[3] = {3, 4, 5};
+  for (int a = 0; a < 3; ++a) {
+    const std::string name = std::string(1, "xyz"[a]) + "plane";
+    planes.push_back(primitiveWall(name, {0.0}, true));
+    planes.push_back(primitiveWall(name, {h * n[a]}, false));
+  }
+  const std::vector<double> f = reachableFractions(mesh, planes, kRadius);
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 3; ++i) {
+        const int index[3] = {i, j, k};
+        double expected = 1.0;
+        for (int a = 0; a < 3; ++a)
+          if (index[a] == 0 || index[a] == n[a] - 1) expected *= 1.0 - kRadius / h;
+        EXPECT_NEAR(f[i + 3 * (j + 4 * k)], expected, 0.02) << i << " " << j << " " << k;
+      }
+}
+
+TEST(SurfaceWalls, UniformCentresReadUniformInCellsBoundedByACylinder) {
+  // Centres spread uniformly over where they can be in a closed can (R 3 cm,
+  // H 3 cm) on an O-grid-like mesh of 6 mm cells: the cell counts over
+  // V_c f_c are one density, rim and floor cells alike; over V_c alone the
+  // cells at the walls read a fifth low (the lesson of issue 22's wall cells).
+  const double R = 0.03, H = 0.03;
+  const PolyMesh mesh(test::hexMesh(10, 10, 5, test::cylinder(10, 5, R, H)));
+  const std::vector<SurfaceWall> walls = {primitiveWall("zcylinder", {R, 0.0, 0.0}), primitiveWall("zplane", {0.0}, true),
+                                          primitiveWall("zplane", {H}, false)};
+  const std::vector<double> f = reachableFractions(mesh, walls, kRadius);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> count(mesh.numCells(), 0.0);
+  const int centres = 400000;
+  for (int placed = 0; placed < centres;) {
+    const Vec3 p((R - kRadius) * u(rng), (R - kRadius) * u(rng), 0.5 * H + (0.5 * H - kRadius) * u(rng));
+    if (p.head<2>().norm() > R - kRadius) continue;
+    const long c = mesh.cellOf(p.data());
+    ASSERT_GE(c, 0);
+    count[static_cast<std::size_t>(c)] += 1.0;
+    ++placed;
+  }
+  const double reachableVolume = M_PI * (R - kRadius) * (R - kRadius) * (H - 2 * kRadius);
+  const double density = centres / reachableVolume;
+  double wallCorrected = 0.0, wallPlain = 0.0, worst = 0.0;
+  int wallCells = 0;
+  for (std::size_t c = 0; c < mesh.numCells(); ++c) {
+    const double expected = density * mesh.cellVolume(c) * f[c];
+    worst = std::max(worst, std::abs(count[c] - expected) / std::sqrt(expected));   // in Poisson sigmas
+    if (f[c] < 1.0) {
+      wallCorrected += count[c] / expected;
+      wallPlain += count[c] / (density * mesh.cellVolume(c));
+      ++wallCells;
+    }
+  }
+  ASSERT_GT(wallCells, 100);
+  EXPECT_LT(worst, 5.0);                                // every cell: its count is the uniform one
+  EXPECT_NEAR(wallCorrected / wallCells, 1.0, 0.01);    // no bias at the walls
+  EXPECT_LT(wallPlain / wallCells, 0.85);               // which the plain volume has
 }
 
 }  // namespace

@@ -80,6 +80,10 @@ class PolyMesh final : public CellLocator {
   // The faces of cell c (internal and boundary), in face order.
   const std::int64_t* cellFacesBegin(std::size_t c) const { return cellFaces_.data() + cellFaceStart_[c]; }
   const std::int64_t* cellFacesEnd(std::size_t c) const { return cellFaces_.data() + cellFaceStart_[c + 1]; }
+  // The points of face f, in its order, and point i's position.
+  const std::int64_t* facePointsBegin(std::size_t f) const { return data_.facePoints.data() + data_.faceStart[f]; }
+  const std::int64_t* facePointsEnd(std::size_t f) const { return data_.facePoints.data() + data_.faceStart[f + 1]; }
+  Vec3 point(std::size_t i) const { return Eigen::Map<const Vec3>(data_.points.data() + 3 * i); }
   // The mesh's bounding box.
   const Vec3& lo() const { return lo_; }
   const Vec3& hi() const { return hi_; }

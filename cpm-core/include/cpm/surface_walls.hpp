@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cpm/poly_mesh.hpp"
 #include "cpm/views.hpp"
 #include "cpm/walls.hpp"
 
@@ -72,6 +73,22 @@ SurfaceContact nearestContact(const SurfaceWall& wall, const Vec3& r);
 // particle in a corner (a cylinder and its floor) meets each in turn.
 int applySurfaceWallsToParticle(const std::vector<SurfaceWall>& walls, double* r, double* v, double radius);
 std::size_t applySurfaceWalls(const std::vector<SurfaceWall>& walls, const ParticleArrays& particles);
+
+// The reachable fraction of each cell of a mesh with curved or slanted walls
+// (docs/model.md section 4, the `reachable` wall fraction; issue 29): the
+// part of the cell's volume where a particle centre can be, at least
+// `reach` (the particle radius) from every enabled wall, on its particles'
+// side. A uniform packing of centres maps eps_s,c = n V_p f_c into cell c,
+// so eps_s,c / f_c reads it as uniform in the cells a wall bounds or cuts
+// as in the bulk. A cell whose vertices are all `reach` or more from every
+// plane and cylinder has f = 1 exactly (their distance is concave over a
+// convex cell, so its smallest value is at a vertex); the other cells are
+// sampled on samplesPerAxis^3 points of their bounding box that the cell
+// contains (PolyMesh::contains), the fraction of those that are reachable.
+// A cell with no reachable sample has f = 0 (one that none of the samples
+// fall in keeps 1).
+std::vector<double> reachableFractions(const PolyMesh& mesh, const std::vector<SurfaceWall>& walls, double reach,
+                                       int samplesPerAxis = 24);
 
 // The point of triangle (a, b, c) nearest to p (the Voronoi regions of its
 // vertices, edges and face).
