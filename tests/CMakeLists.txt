@@ -361,6 +361,15 @@ if(TARGET cpmFoam)
     "${_cyl_check} && WM_PROJECT_DIR=\${WM_PROJECT_DIR:-/usr/share/openfoam} reconstructPar -latestTime > log.reconstructPar 2>&1 \
      && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py foam 0.2/voidfraction ${TEST_WORK}/coupled_packed_bed_cylinder_np1/CFD/0.2/voidfraction --rtol 1e-12"
     REQUIRES cylinder_np1)
+  # DEM mode fluidised inside an STL wall, the mesh's own wall patch (surfaceMeshExtract): 3,280 beads of
+  # 1.14 mm at 1 m/s (about 1.6 U_mf; the 20 mm column slugs with a period near 0.15 s, so 0.1-0.6 s):
+  # no particle leaves the wall or the mesh, and the pressure drop is the bed's weight over the 16-gon's
+  # 3.0615e-4 m^2 within ErgunTestMPI's 4% (6.3614e-3 kg)
+  coupled_test(coupled_fluidized_cylinder_stl_dem 1 packedBedCylinder
+    "inletVelocity=1.0 script=../DEM/in.liggghts_stl stl=walls:../DEM/walls.stl endTime=0.6 edit=CFD/system/controlDict:s/^deltaT\\x20.*/deltaT\\x200.0002\;/"
+    "grep -q 'particles 3280 (lost 0, outside the mesh 0)' log.cpmFoam && grep -q 'so the coupling takes the general path' log.cpmFoam \
+     && ${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0063614 --area 3.0615e-4 --from 0.1 --rtol 0.04 --sigmas 2.5 \
+     && ${CHECK_COUPLED} continuity log.cpmFoam")
   # a graded block (cells 3 times longer at the top) takes the general path too: Ergun as on the uniform box
   coupled_test(coupled_packed_bed_graded 1 packedBed
     "inletVelocity=0.05 edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/ edit=CFD/constant/couplingProperties:s/trilinear/divided/"

@@ -9,7 +9,9 @@
 # and touch=FILE makes an empty file there (a file where a folder should be),
 # mkdir=DIR a folder (a folder where a file should be);
 # copy=FROM:TO copies cases/tests/FROM to TO in the case;
-# decompose=SPEC is run-app.sh's --decompose (simple:AxBxC or scotch).
+# decompose=SPEC is run-app.sh's --decompose (simple:AxBxC or scotch);
+# stl=PATCH:FILE meshes the case and writes the mesh's patch PATCH as an STL
+# surface to FILE (relative to CFD/; surfaceMeshExtract), for LIGGGHTS' mesh walls.
 # NP > 1 decomposes the mesh (decomposeParDict's numberOfSubdomains is set
 # to NP) and runs mpirun -np NP cpmFoam -parallel. Logs stay in WORKDIR/CFD.
 set -euo pipefail
@@ -20,7 +22,7 @@ rm -rf "$work"; mkdir -p "$work"
 cp -r "$src/." "$work/"
 bash "$common/prepare-case.sh" "$work"
 cd "$work/CFD"
-decompose=()
+decompose=(); stl=""
 for kv in "$@"; do
   key=${kv%%=*}; value=${kv#*=}
   case "$key" in
@@ -34,6 +36,7 @@ for kv in "$@"; do
     mkdir) ( cd .. && mkdir -p "$value" ) ;;
     copy) cp "$src/../${value%%:*}" "../${value#*:}" ;;
     decompose) decompose=(--decompose "$value") ;;
+    stl) stl=$value ;;
     endTime) sed -i "s|^endTime .*|endTime         $value;|" system/controlDict ;;
     mode) sed -i "s|^\(particleMode *\)[^;]*;|\1$value;|" constant/couplingProperties ;;
     modelType) sed -i "s|^modelType .*|modelType           $value;|" constant/couplingProperties ;;
@@ -45,6 +48,11 @@ for kv in "$@"; do
   esac
 done
 export PATH="$bin:$PATH" WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
+if [ -n "$stl" ]; then
+  blockMesh > log.blockMesh 2>&1 || { tail -n 20 log.blockMesh; exit 1; }
+  surfaceMeshExtract -patches "(${stl%%:*})" "${stl#*:}" > log.surfaceMeshExtract 2>&1 ||
+    { tail -n 20 log.surfaceMeshExtract; exit 1; }
+fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1   # tests run as root
 CFDCPM_MPIRUN_ARGS=--oversubscribe bash "$common/run-app.sh" "${decompose[@]}" "$np" cpmFoam || { tail -n 40 log.cpmFoam; exit 1; }
 grep "cpmFoam: t =" log.cpmFoam | tail -n 1
