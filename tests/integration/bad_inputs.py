@@ -78,9 +78,9 @@ def run_box(case, bin_dir, work, np):
     return done.returncode, done.stdout.decode(errors="replace"), log
 
 
-def run_settling(case, bin_dir, work):
+def run_case(case, bin_dir, work, name):
     script = os.path.join(HERE, "run-coupled-case.sh")
-    source = os.path.join(ROOT, "cases", "tests", "settling")
+    source = os.path.join(ROOT, "cases", "tests", name)
     settings = shlex.split(case["settings"])
     if not any(s.startswith("endTime=") for s in settings):
         settings.append("endTime=0.002")
@@ -109,8 +109,8 @@ def check(case, bin_dir, work_root):
         rc, output = done.returncode, done.stdout.decode(errors="replace")
         log = ""
         places = {"output": output}
-    elif target == "settling":
-        rc, output, log = run_settling(case, bin_dir, work)
+    elif target == "settling" or target.startswith("case:"):
+        rc, output, log = run_case(case, bin_dir, work, "settling" if target == "settling" else target[5:])
         # log.cpmFoam is cpmFoam's piped output (run-app.sh)
         places = {"log.cpmFoam": log}
     else:

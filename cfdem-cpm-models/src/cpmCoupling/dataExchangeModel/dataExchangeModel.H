@@ -30,6 +30,7 @@
 #include "cpm/views.hpp"
 
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -109,6 +110,31 @@ public:
     //- This rank's particle sub-domain (false: unknown; the coupling then
     //  works on the whole grid on every rank)
     virtual bool subDomain(cpm::SubDomain&) const { return false; }
+
+    //- A wall of the particle script (DEM mode: a LIGGGHTS wall/gran fix),
+    //  for the start-up check against the mesh's boundary (docs/cpmFoam.md,
+    //  "Any mesh")
+    struct particleWall
+    {
+        std::string name;   // what the messages call it: "wall/gran fix 'cyl' (primitive)"
+        //- Distance [m] of a point to the wall; a mesh wall's to this rank's
+        //  triangles (infinity where it has none: the check takes the
+        //  smallest over the ranks)
+        std::function<double(const double*)> distance;
+        //- A primitive's vector from a point to its nearest point (the
+        //  check's test of a wall that cuts through the mesh); empty for a
+        //  mesh wall
+        std::function<void(const double*, double*)> towards;
+        //- Points on the wall to look for on the mesh's boundary: a mesh
+        //  wall's triangle centroids on this rank (3 per point); none for a
+        //  primitive, whose distance to the boundary faces says it
+        std::vector<double> points;
+    };
+    virtual std::vector<particleWall> particleWalls() const { return {}; }
+
+    //- Whether a fix of the script integrates the particles (false: a fixed
+    //  bed, whose particles meet no wall)
+    virtual bool particlesMove() const { return true; }
 
     //- Wall seconds of the particle step's parts since the start, for the
     //  log (fix cpm's phases; empty where the script has no fix cpm)

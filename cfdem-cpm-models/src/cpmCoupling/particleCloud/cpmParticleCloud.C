@@ -115,6 +115,7 @@ Foam::cpmParticleCloud::cpmParticleCloud
     }
     chooseMesh();
     checkCpmGridIsMesh();
+    checkParticleWallsMatchMesh();
     if (halo_.valid())
     {
         cpm::SubDomain sub;   // default: the whole grid

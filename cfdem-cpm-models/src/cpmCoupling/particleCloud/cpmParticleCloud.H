@@ -102,6 +102,7 @@ private:
 
     void chooseMesh();
     void checkCpmGridIsMesh() const;
+    void checkParticleWallsMatchMesh() const;   // cpmParticleWallsCheck.C
     void followParticles();
     void checkGasFinite() const;
     label outsideWarned_ = 0;           // the most particles outside the mesh said so far

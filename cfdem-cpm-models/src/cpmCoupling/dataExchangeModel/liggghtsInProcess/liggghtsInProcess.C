@@ -33,6 +33,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <cmath>
+#include <memory>
+#include <limits>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -51,6 +54,12 @@
 #include "fix.h"
 #include "fix_cpm.h"
 #include "group.h"
+#include "fix_wall_gran.h"
+#include "fix_mesh_surface.h"
+#include "primitive_wall.h"
+#include "tri_mesh.h"
+
+#include "cpm/surface_walls.hpp"
 
 namespace
 {
@@ -542,6 +551,73 @@ public:
             hi[d] = fix->gridHi()[d];
         }
         return true;
+    }
+
+    std::vector<particleWall> particleWalls() const override
+    {
+        std::vector<particleWall> walls;
+        LAMMPS_NS::Modify* modify = lmp_->modify;
+        for (int f = 0; f < modify->nfix; ++f)
+        {
+            auto* wallFix = dynamic_cast<LAMMPS_NS::FixWallGran*>(modify->fix[f]);
+            if (!wallFix) continue;
+            const std::string id(wallFix->id);
+            if (!wallFix->is_mesh_wall())
+            {
+                LAMMPS_NS::PrimitiveWall* primitive = wallFix->primitiveWall();
+                if (!primitive) continue;
+                particleWall wall;
+                wall.name = "wall/gran fix '" + id + "' (primitive)";
+                wall.distance = [primitive](const double* p)
+                {
+                    double x[3] = {p[0], p[1], p[2]}, delta[3];
+                    return std::abs(primitive->resolveContact(x, 0.0, delta));   // two-sided, as LIGGGHTS'
+                };
+                wall.towards = [primitive](const double* p, double* delta)
+                {
+                    double x[3] = {p[0], p[1], p[2]};
+                    primitive->resolveContact(x, 0.0, delta);
+                };
+                walls.push_back(std::move(wall));
+                continue;
+            }
+            for (int k = 0; k < wallFix->n_meshes(); ++k)
+            {
+                LAMMPS_NS::FixMeshSurface* surface = wallFix->mesh_list()[k];
+                LAMMPS_NS::TriMesh* mesh = surface->triMesh();
+                auto triangles = std::make_shared<cpm::SurfaceWall>();
+                triangles->shape = cpm::SurfaceShape::Triangles;
+                particleWall wall;
+                wall.name = "wall/gran fix '" + id + "' (mesh/surface '" + std::string(surface->id) + "')";
+                for (int t = 0; t < mesh->sizeLocal(); ++t)
+                {
+                    double centroid[3] = {0, 0, 0};
+                    for (int j = 0; j < 3; ++j)
+                    {
+                        double node[3];
+                        mesh->node_slow(t, j, node);
+                        triangles->triangles.insert(triangles->triangles.end(), node, node + 3);
+                        for (int d = 0; d < 3; ++d) centroid[d] += node[d]/3.0;
+                    }
+                    wall.points.insert(wall.points.end(), centroid, centroid + 3);
+                }
+                wall.distance = [triangles](const double* p)
+                {
+                    if (triangles->triangles.empty()) return std::numeric_limits<double>::infinity();
+                    return cpm::nearestContact(*triangles, cpm::Vec3(p[0], p[1], p[2])).distance;
+                };
+                walls.push_back(std::move(wall));
+            }
+        }
+        return walls;
+    }
+
+    bool particlesMove() const override
+    {
+        LAMMPS_NS::Modify* modify = lmp_->modify;
+        for (int f = 0; f < modify->nfix; ++f)
+            if (modify->fix[f]->time_integrate) return true;
+        return false;
     }
 
     std::vector<std::pair<std::string, double>> particleStepParts() const override
