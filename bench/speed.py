@@ -117,6 +117,29 @@ def print_dry(out):
     print(f"largest / smallest ns per particle-step: {max(totals) / min(totals):.2f} (goal: at most 1.20)")
 
 
+def print_mesh_paths(out, window):
+    """speed.sh --mesh-paths: DEM with divided on the uniform fast path and on the general path."""
+    logs = {k: os.path.join(out, k, "CFD", "log.cpmFoam") for k in ("dem-uniform", "dem-general")}
+    if not all(os.path.exists(log) for log in logs.values()):
+        return
+    print(f"\nDEM on Table 3's mesh with divided, the two mesh paths (issue 29), over {window[0]:g}-{window[1]:g} s:")
+    print(f"{'path':<22} {'wall s/sim s':>13} {'coupling s/sim s':>17} {'coupling ns/particle-step':>26}")
+    cost = {}
+    for k, log in logs.items():
+        wall, _ = readers.wall_per_simulated_second(log, *window)
+        table = split_at(log)
+        a, b = table.get(round(window[0], 6)), table.get(round(window[1], 6))
+        coupling = ns = float("nan")
+        if a and b:   # gas to particles + particles to gas, from the cumulative split
+            seconds = lambda row: sum(sec for name, sec, depth in row[2] if depth == 0 and name in PARTS[1:3])
+            coupling = (seconds(b) - seconds(a)) / (window[1] - window[0])
+            ns = (seconds(b) - seconds(a)) / ((b[0] - a[0]) * b[1]) * 1e9
+        cost[k] = (wall, coupling)
+        print(f"{k:<22} {wall:>13.1f} {coupling:>17.2f} {ns:>26.1f}")
+    (wu, cu), (wg, cg) = cost["dem-uniform"], cost["dem-general"]
+    print(f"general / fast path: wall {wg / wu:.2f}x, coupling {cg / cu:.2f}x (goal: at most 1.5x)")
+
+
 def rss(path):
     try:
         with open(path) as f:
@@ -154,6 +177,7 @@ def main():
         print(f"{'goldschmidt CPM with':<22} {span[0]:>5g}-{span[1]:<5g} {wall:>13.1f} {cpu:>12.1f} "
               f"{rss(os.path.join(a.out, 'cpm-with.rss')):>15.0f}   (fix cpm ... {keywords})")
         print(f"  its cost over the default CPM: wall {wall / rows['cpm'][0]:.3f}x, CPU {cpu / rows['cpm'][1]:.3f}x")
+    print_mesh_paths(a.out, a.dem)
     if all(k in rows for k in logs):
         cw, cc = rows["cpm"][0], rows["cpm"][1]
         print(f"\nratios (wall): MPPICFoam / CPM {rows['mppic'][0] / cw:.1f}x, DEM / CPM {rows['dem'][0] / cw:.1f}x;"

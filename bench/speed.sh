@@ -3,7 +3,7 @@
 # DEM and our CPM on the Table 3 bed, one after the other on one core, each
 # timed over a window after start-up; prints one table (bench/speed.py).
 #   bench/speed.sh [--mppic T0 T1] [--dem T0 T1] [--cpm T0 T1] [--core N] [--keep]
-#                  [--runs "mppic dem cpm"] [--dry "15 150 600" | --no-dry] [--cpm-with "KEYWORDS"]
+#                  [--runs "mppic dem cpm"] [--dry "15 150 600" | --no-dry] [--cpm-with "KEYWORDS"] [--mesh-paths]
 # Defaults: MPPICFoam 0.3-0.5 s, DEM 0.1-0.3 s, CPM 0.3-0.5 s (each run ends
 # at its window's end). Then the dry fix cpm bed (bench/speed/in.dry-bed, no
 # gas) with Table 3's cells and particles per cell, ny = 15, 150 and 600
@@ -11,6 +11,11 @@
 # 50. --core N pins every run to core N (taskset; default 0). --cpm-with adds
 # a second CPM run with KEYWORDS appended to fix cpm (e.g. docs/model.md
 # section 7d's options) right after the first, and its cost over the default's.
+# --runs may also name dem-uniform and dem-general (--mesh-paths: both): the
+# DEM run with CFDEM's divided void fraction on the uniform fast path and on
+# the general path of any mesh (meshPath general, docs/cpmFoam.md "Any
+# mesh"), on Table 3's mesh, one after the other, and the general path's cost
+# over the fast one's (issue 29).
 # Runs go to out/bench-speed/ (the previous one is removed unless --keep).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -27,7 +32,8 @@ while [ $# -gt 0 ]; do
     --dry) dry=$2; shift 2 ;;
     --no-dry) dry=""; shift ;;
     --cpm-with) cpm_with=$2; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --mesh-paths) runs="$runs dem-uniform dem-general"; shift ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "speed.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -65,7 +71,14 @@ for r in $runs; do
            run cpm-with "$out/cpm-with-case" cpmfoam cpm --end "${cpm[1]}"
            echo "$cpm_with" > "$out/cpm-with.keywords"
          fi ;;
-    *) echo "speed.sh: --runs: unknown run '$r' (mppic, dem, cpm)" >&2; exit 2 ;;
+    dem-uniform|dem-general)   # the DEM case with divided, on either path
+         rm -rf "$out/$r-case"; cp -r "$root/cases/goldschmidt" "$out/$r-case"
+         props="$out/$r-case/CFD/constant/couplingProperties"
+         extra=""; [ "$r" = dem-general ] && extra=" meshPath general;"
+         sed -i "s|^voidFractionModel .*|voidFractionModel   divided;$extra|" "$props"
+         grep -q "^voidFractionModel   divided;" "$props" || { echo "speed.sh: no voidFractionModel line in $props" >&2; exit 1; }
+         run "$r" "$out/$r-case" cpmfoam dem --end "${dem[1]}" ;;
+    *) echo "speed.sh: --runs: unknown run '$r' (mppic, dem, cpm, dem-uniform, dem-general)" >&2; exit 2 ;;
   esac
 done
 for ny in $dry; do

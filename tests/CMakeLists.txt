@@ -386,6 +386,27 @@ if(TARGET cpmFoam)
       "${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U ${U} ${_ergun} && ${CHECK_COUPLED} continuity log.cpmFoam"
       SETUP packed_bed_U${U})
   endforeach()
+  # (issue 29) the general path on the uniform box (meshPath general): CFDEM's divided void
+  # fraction maps the same volumes into the same cells as the fast path's, to round-off; the
+  # gas at a particle is its cell's (the fast path interpolates), so the pressure drop agrees to 1%
+  coupled_test(coupled_packed_bed_divided 1 packedBed "inletVelocity=0.05 edit=CFD/constant/couplingProperties:s/trilinear/divided/"
+    "${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 ${_ergun}" SETUP packed_bed_divided)
+  coupled_test(coupled_packed_bed_general_path 1 packedBed
+    "inletVelocity=0.05 edit=CFD/constant/couplingProperties:s/trilinear\\\\x3b/divided\\\\x3b\\ meshPath\\ general\\\\x3b/"
+    "grep -q 'meshPath general asks for the general path, so the coupling takes the general path' log.cpmFoam \
+     && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py foam 0.2/voidfraction ${TEST_WORK}/coupled_packed_bed_divided/CFD/0.2/voidfraction --rtol 1e-12 \
+     && ${CHECK_COUPLED} compare postProcessing/pressureDrop.dat ${TEST_WORK}/coupled_packed_bed_divided/CFD/postProcessing/pressureDrop.dat --rtol 0.01"
+    REQUIRES packed_bed_divided)
+  # ... and on a bed whose voidfraction is not uniform (the coarse bed's lattice of 2.2 mm in 5 mm
+  # cells, DEM mode), after the first coupling step: the same voidfraction, p, U (to 1e-12; later
+  # steps part, as CFDEM's divided puts sub-points on the cell faces of this lattice)
+  set(_first_step "mode=dem endTime=0.0002 edit=CFD/system/controlDict:s/^writeInterval\\ .*/writeInterval\\ 1\\\\x3b/")
+  coupled_test(coupled_coarse_bed_divided_step 1 fluidizedBedCoarse
+    "${_first_step} edit=CFD/constant/couplingProperties:s/trilinear/divided/" "test -f 0.0002/voidfraction" SETUP coarse_divided_step)
+  coupled_test(coupled_coarse_bed_general_path_step 1 fluidizedBedCoarse
+    "${_first_step} edit=CFD/constant/couplingProperties:s/trilinear\\\\x3b/divided\\\\x3b\\ meshPath\\ general\\\\x3b/"
+    "grep -q 'so the coupling takes the general path' log.cpmFoam && for f in voidfraction p U$<SEMICOLON> do ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_runs.py foam 0.0002/$f ${TEST_WORK}/coupled_coarse_bed_divided_step/CFD/0.0002/$f --rtol 1e-12 || exit 1$<SEMICOLON> done"
+    REQUIRES coarse_divided_step)
   # (5) the same on two ranks (decomposePar + LIGGGHTS processors)
   coupled_test(coupled_packed_bed_np2 2 packedBed "inletVelocity=0.05"
     "${CHECK_COUPLED} ergun postProcessing/pressureDrop.dat --U 0.05 ${_ergun} \

@@ -41,7 +41,11 @@ def compare_vtk(a, b, rtol):
 
 
 def foam_values(path):
+    """(cells, values) of an internalField; a uniform one is (None, [value...]), as many as the other file's."""
     text = open(path).read()
+    u = re.search(r"internalField\s+uniform\s+(\([^)]*\)|[-+0-9.eE]+)\s*;", text)
+    if u:
+        return None, [float(x) for x in re.findall(r"[-+0-9.eE]+", u.group(1))]
     m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\((.*?)\n\)\s*;", text, re.S)
     if not m:
         sys.exit(f"compare_runs.py: {path}: no nonuniform internalField")
@@ -51,6 +55,10 @@ def foam_values(path):
 
 def compare_foam(a, b, rtol):
     (na, va), (nb, vb) = foam_values(a), foam_values(b)
+    if na is None and nb is not None:   # a uniform field: its value in every cell of the other
+        na, va = nb, va * (len(vb) // max(len(va), 1))
+    elif nb is None and na is not None:
+        nb, vb = na, vb * (len(va) // max(len(vb), 1))
     if na != nb or len(va) != len(vb):
         sys.exit(f"compare_runs.py: {a}: {na} cells, {b}: {nb}")
     scale = max(max(abs(x) for x in va), max(abs(x) for x in vb), 1e-300)

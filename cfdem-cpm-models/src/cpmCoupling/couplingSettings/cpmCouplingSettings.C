@@ -33,7 +33,7 @@ const wordList ownKeys
 {
     "modelType", "particleMode", "dragModel", "explicitForces", "voidFractionModel", "dataExchangeModel",
     "minVoidfraction", "couplingInterval", "pressureDropPatches", "extrapolatedPressurePatches",
-    "pressureGradientAtParticles", "solidsFractionAtWalls", "logInterval", "keepRestarts"
+    "pressureGradientAtParticles", "solidsFractionAtWalls", "meshPath", "logInterval", "keepRestarts"
 };
 
 // CFDEM's selections whose values name what cpmFoam does anyway: value -> what it means here

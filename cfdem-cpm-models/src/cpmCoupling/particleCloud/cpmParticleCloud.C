@@ -74,6 +74,7 @@ Foam::cpmParticleCloud::cpmParticleCloud
         // cells' reachable fraction (the solids stress's wall_fraction
         // reachable of fix cpm, docs/model.md section 4)
         reachableWallFraction_ = second("solidsFractionAtWalls", "fold", "reachable");
+        generalPath_ = second("meshPath", "auto", "general");   // general: also on a uniform mesh ("Any mesh")
     }
     const word type(settings_.get<word>("modelType"));
     if (type == "A") modelType_ = ModelType::A;
@@ -181,8 +182,8 @@ Foam::cpmParticleCloud::cpmParticleCloud
 // The uniform grid's fast path, or (DEM mode) the general one on any mesh
 void Foam::cpmParticleCloud::chooseMesh()
 {
-    std::string why;
-    if (cpmMeshGrid::uniformGrid(mesh_, &why))
+    std::string why = "meshPath general asks for the general path";
+    if (!generalPath_ && cpmMeshGrid::uniformGrid(mesh_, &why))
     {
         grid_.reset(new cpmMeshGrid(mesh_));
         halo_.reset(new cpmGridHalo(grid_()));   // before the model: its window grid is the model's

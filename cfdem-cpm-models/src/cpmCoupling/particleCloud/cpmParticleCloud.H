@@ -96,6 +96,7 @@ private:
     scalar simStart_;
 
     bool facePressureGradient_ = false;      // pressureGradientAtParticles face
+    bool generalPath_ = false;               // meshPath general
     std::vector<double> pressureOnGrid_;     // p (times rho) on the window
     cpm::FaceVectorField pressureFaceGradient_;
     void facePressureGradient(const cpm::Grid& g);

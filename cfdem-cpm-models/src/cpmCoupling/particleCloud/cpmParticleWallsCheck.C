@@ -4,7 +4,8 @@
     the gas's the mesh's wall patches. Where they differ the two phases do
     not share one domain, so cpmFoam stops at the start and says where:
     - a face of a wall patch that no LIGGGHTS wall lies on: particles would
-      leave the gas there (into no cell, or out of LIGGGHTS' box);
+      leave the gas there (into no cell, or out of LIGGGHTS' box); a script
+      with no wall/gran fix at all (one settling particle) is warned of;
     - a LIGGGHTS wall that cuts through the mesh (a cylinder narrower than
       the mesh's, a plane inside it): the gas would flow where no particle
       can be.
@@ -96,9 +97,20 @@ void Foam::cpmParticleCloud::checkParticleWallsMatchMesh() const
     }
     const auto walls = exchange_->particleWalls();
     const boundaryFaces faces = gatherBoundaryFaces(mesh_);
+    const bool meshHasWalls = std::any_of(faces.wallPatch.begin(), faces.wallPatch.end(), [](label p) { return p >= 0; });
+    if (walls.empty())   // a deliberate choice (one particle, a jet away from the walls): said, not stopped
+    {
+        if (meshHasWalls)
+        {
+            WarningInFunction
+                << "the particle script has no wall/gran fix: a particle that reaches a wall patch of the mesh"
+                << " leaves the gas there (docs/cpmFoam.md, \"Any mesh\")" << endl;
+        }
+        return;
+    }
     std::ostringstream names;
     for (std::size_t w = 0; w < walls.size(); ++w) names << (w ? ", " : "") << walls[w].name;
-    const std::string listed = walls.empty() ? "the script has no wall/gran fix" : "its walls: " + names.str();
+    const std::string listed = "its walls: " + names.str();
 
     // (1) Each wall face of the mesh on a LIGGGHTS wall. At most 20,000
     //     faces, evenly spread over them, are looked at (a start-up check).
