@@ -105,6 +105,17 @@ PolyMesh::PolyMesh(PolyMeshData data) : data_(std::move(data)) {
     cellFaces_[fill[data_.owner[f]]++] = static_cast<std::int64_t>(f);
     if (f < nInternal) cellFaces_[fill[data_.neighbour[f]]++] = static_cast<std::int64_t>(f);
   }
+  // Each cell's face planes facing out of it, in its face order: the
+  // face-plane test then reads one contiguous row per cell. Negating n and
+  // n . C_f is exact, so the distances are the owner-signed ones to the bit.
+  cellPlanes_.resize(4 * cellFaces_.size());
+  for (std::int64_t c = 0; c < nCells; ++c)
+    for (auto k = cellFaceStart_[c]; k < cellFaceStart_[c + 1]; ++k) {
+      const auto f = static_cast<std::size_t>(cellFaces_[k]);
+      const double sign = data_.owner[f] == c ? 1.0 : -1.0;
+      for (int a = 0; a < 3; ++a) cellPlanes_[4 * k + a] = sign * faceNormal_[3 * f + a];
+      cellPlanes_[4 * k + 3] = sign * facePlane_[f];
+    }
 
   // Cells: OpenFOAM's centroid and volume (pyramids about the mean face centre).
   cellCentre_.assign(3 * nCells, 0.0);
@@ -193,13 +204,13 @@ PolyMesh::PolyMesh(PolyMeshData data) : data_(std::move(data)) {
 // every one), and the face it is for.
 double PolyMesh::outsideDistance(std::size_t c, const double* p, std::int64_t* worstFace) const {
   double worst = -std::numeric_limits<double>::max();
-  for (const std::int64_t* f = cellFacesBegin(c); f != cellFacesEnd(c); ++f) {
-    const double* n = faceNormal_.data() + 3 * *f;
-    const double sign = data_.owner[*f] == static_cast<std::int64_t>(c) ? 1.0 : -1.0;
-    const double d = sign * (n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - facePlane_[*f]);
+  const auto begin = cellFaceStart_[c], end = cellFaceStart_[c + 1];
+  for (auto k = begin; k < end; ++k) {
+    const double* plane = cellPlanes_.data() + 4 * k;   // n and n . C_f, out of c
+    const double d = plane[0] * p[0] + plane[1] * p[1] + plane[2] * p[2] - plane[3];
     if (d > worst) {
       worst = d;
-      if (worstFace) *worstFace = *f;
+      if (worstFace) *worstFace = cellFaces_[k];
     }
   }
   return worst;
@@ -254,7 +265,7 @@ long PolyMesh::cellOf(const double* p, long hint) const {   // a NaN: -1 from bo
 std::size_t PolyMesh::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return b(data_.points) + b(data_.faceStart) + b(data_.facePoints) + b(data_.owner) + b(data_.neighbour) +
-         b(faceCentre_) + b(faceArea_) + b(faceNormal_) + b(facePlane_) + b(cellCentre_) + b(cellVolume_) + b(cellSize_) + b(cellFaceStart_) +
+         b(faceCentre_) + b(faceArea_) + b(faceNormal_) + b(facePlane_) + b(cellCentre_) + b(cellVolume_) + b(cellSize_) + b(cellFaceStart_) + b(cellPlanes_) +
          b(cellFaces_) + b(bucketStart_) + b(bucketCells_);
 }
 

@@ -121,6 +121,7 @@ class PolyMesh final : public CellLocator {
   std::vector<double> faceCentre_, faceArea_, cellCentre_, cellVolume_, cellSize_;
   std::vector<double> faceNormal_, facePlane_;   // unit normal (3) and n . C_f per face: the face-plane test
   std::vector<std::int64_t> cellFaceStart_, cellFaces_;
+  std::vector<double> cellPlanes_;   // 4 per entry of cellFaces_: the face's unit normal and n . C_f, out of the cell
   Vec3 lo_, hi_;
   // Buckets: a uniform lattice over the bounding box, each listing the
   // cells whose bounding boxes overlap it (compressed rows).
