@@ -94,6 +94,11 @@ class PolyMesh final : public CellLocator {
   // tile space without gaps or overlaps up to the tolerance, which is
   // 1e-9 of the cell's size (a point on a shared face is in both).
   bool contains(std::size_t c, const double* p) const;
+  // The face planes of cell c facing out of it, one row of 4 per face (unit
+  // normal n, then n . C_f), numCellFaces(c) rows: the face-plane test is
+  // n . p - n . C_f <= tolerance() on every row.
+  std::size_t numCellFaces(std::size_t c) const { return static_cast<std::size_t>(cellFaceStart_[c + 1] - cellFaceStart_[c]); }
+  const double* cellPlanes(std::size_t c) const { return cellPlanes_.data() + 4 * cellFaceStart_[c]; }
   // How deep p lies inside c: the smallest distance to c's face planes
   // (negative outside one). A ball of that radius about p is in c by the
   // same face-plane test, so a particle's parts within it need no search.

@@ -146,12 +146,42 @@ void Foam::cpmPolyCoupling::locateParts(const double* x, double r, long centre, 
     }
     const bool allInCentre =
         centre >= 0 && cells_.insideDepth(std::size_t(centre), x) >= std::sqrt(3.0)*0.5*r*(1 + 1e-12);
+    // A part whose distance to every face plane of the centre's cell,
+    // d_f + (r/2) s . n_f from the centre's own d_f, is <= 0 is in that cell:
+    // the face-plane test accepts up to 1e-9 of the cell's size, far above
+    // the rounding of either sum, so the shortcut gives walk()'s answer.
+    constexpr std::size_t kMaxFaces = 32;
+    const std::size_t nFaces = centre >= 0 ? cells_.numCellFaces(std::size_t(centre)) : 0;
+    const bool bounded = !allInCentre && centre >= 0 && nFaces <= kMaxFaces;
+    double d[kMaxFaces], an[kMaxFaces][3];
+    if (bounded)
+    {
+        const double* planes = cells_.cellPlanes(std::size_t(centre));
+        for (std::size_t f = 0; f < nFaces; ++f)
+        {
+            const double* n = planes + 4*f;
+            d[f] = n[0]*x[0] + n[1]*x[1] + n[2]*x[2] - n[3];
+            for (int a = 0; a < 3; ++a) an[f][a] = 0.5*r*n[a];
+        }
+    }
     for (int part = 0; part < 27; ++part)
     {
         if (allInCentre || part == 13)
         {
             partCell[part] = centre;
             continue;
+        }
+        if (bounded)
+        {
+            const int s0 = part % 3 - 1, s1 = (part/3) % 3 - 1, s2 = part/9 - 1;
+            bool inside = true;
+            for (std::size_t f = 0; f < nFaces && inside; ++f)
+                inside = d[f] + (s0*an[f][0] + s1*an[f][1] + s2*an[f][2]) <= 0.0;
+            if (inside)
+            {
+                partCell[part] = centre;
+                continue;
+            }
         }
         double p[3];
         partPosition(x, r, part, p);
