@@ -78,13 +78,13 @@ def run_box(case, bin_dir, work, np):
     return done.returncode, done.stdout.decode(errors="replace"), log
 
 
-def run_case(case, bin_dir, work, name):
+def run_case(case, bin_dir, work, name, np=1):
     script = os.path.join(HERE, "run-coupled-case.sh")
     source = os.path.join(ROOT, "cases", "tests", name)
     settings = shlex.split(case["settings"])
     if not any(s.startswith("endTime=") for s in settings):
         settings.append("endTime=0.002")
-    done = subprocess.run(["bash", script, bin_dir, source, work, "1"] + settings, env=ENV,
+    done = subprocess.run(["bash", script, bin_dir, source, work, str(np)] + settings, env=ENV,
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
     log_path = os.path.join(work, "CFD", "log.cpmFoam")
     log = open(log_path, errors="replace").read() if os.path.exists(log_path) else ""
@@ -109,8 +109,9 @@ def check(case, bin_dir, work_root):
         rc, output = done.returncode, done.stdout.decode(errors="replace")
         log = ""
         places = {"output": output}
-    elif target == "settling" or target.startswith("case:"):
-        rc, output, log = run_case(case, bin_dir, work, "settling" if target == "settling" else target[5:])
+    elif target == "settling" or target.startswith("case:") or target.startswith("case-np2:"):
+        name = "settling" if target == "settling" else target.split(":", 1)[1]
+        rc, output, log = run_case(case, bin_dir, work, name, 2 if target.startswith("case-np2:") else 1)
         # log.cpmFoam is cpmFoam's piped output (run-app.sh)
         places = {"log.cpmFoam": log}
     else:

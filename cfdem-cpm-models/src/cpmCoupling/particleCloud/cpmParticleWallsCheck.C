@@ -17,6 +17,8 @@
 \*---------------------------------------------------------------------------*/
 #include "cpmParticleCloud.H"
 #include "wallPolyPatch.H"
+#include "processorPolyPatch.H"
+#include "syncTools.H"
 
 #include <algorithm>
 #include <cmath>
@@ -152,9 +154,9 @@ void Foam::cpmParticleCloud::checkParticleWallsMatchMesh() const
     //     no two neighbouring cell centres lie on its two sides, i.e. their
     //     vectors to its nearest points point opposite ways. A mesh wall:
     //     every sampled triangle centroid within a face's size of a
-    //     boundary face centre. (A wall that parts only cells on two ranks
-    //     is not seen; it parts many on each, unless it follows the
-    //     decomposition exactly.)
+    //     boundary face centre. Processor faces count too (their other
+    //     cell's centre from the neighbour rank): a plane on the
+    //     decomposition's own cut parts only those.
     for (const auto& wall : walls)
     {
         if (wall.towards)
@@ -163,18 +165,36 @@ void Foam::cpmParticleCloud::checkParticleWallsMatchMesh() const
             const labelUList& neighbour = mesh_.neighbour();
             const vectorField& centres = mesh_.cellCentres();
             label crossed = 0, first = -1;
+            const auto parts = [&](const point& a, const point& b)
+            {
+                vector toA, toB;
+                wall.towards(a.cdata(), toA.data());
+                wall.towards(b.cdata(), toB.data());
+                return (toA & toB) < 0;
+            };
             forAll(neighbour, f)
             {
-                vector toP, toN;
-                wall.towards(centres[owner[f]].cdata(), toP.data());
-                wall.towards(centres[neighbour[f]].cdata(), toN.data());
-                if ((toP & toN) < 0 && crossed++ == 0) first = f;
+                if (parts(centres[owner[f]], centres[neighbour[f]]) && crossed++ == 0) first = f;
+            }
+            // a processor face: the cell beyond it is another rank's (a
+            // plane on the decomposition's own cut parts only those)
+            pointField beyond;
+            syncTools::swapBoundaryCellPositions(mesh_, centres, beyond);
+            for (const polyPatch& patch : mesh_.boundaryMesh())
+            {
+                const auto* processor = isA<processorPolyPatch>(patch) ? &refCast<const processorPolyPatch>(patch) : nullptr;
+                if (!patch.coupled() || (processor && !processor->owner())) continue;   // each such face once
+                forAll(patch, i)
+                {
+                    const label f = patch.start() + i;
+                    if (parts(centres[owner[f]], beyond[f - mesh_.nInternalFaces()]) && crossed++ == 0) first = f;
+                }
             }
             if (returnReduce(crossed, sumOp<label>()) == 0) continue;
             if (crossed > 0)
             {
-                Pout<< "cpmParticleCloud: " << wall.name.c_str() << " parts the cells " << owner[first] << " and "
-                    << neighbour[first] << " at the face centred at " << mesh_.faceCentres()[first] << " m" << endl;
+                Pout<< "cpmParticleCloud: " << wall.name.c_str() << " parts the cells on the two sides of face "
+                    << first << ", centred at " << mesh_.faceCentres()[first] << " m" << endl;
             }
             FatalErrorInFunction
                 << "the particle script's " << wall.name.c_str() << " cuts through the mesh: it lies between the"
