@@ -366,10 +366,16 @@ if(TARGET cpmFoam)
   # no particle leaves the wall or the mesh, and the pressure drop is the bed's weight over the 16-gon's
   # 3.0615e-4 m^2 within ErgunTestMPI's 4% (6.3614e-3 kg)
   coupled_test(coupled_fluidized_cylinder_stl_dem 1 packedBedCylinder
-    "inletVelocity=1.0 script=../DEM/in.liggghts_stl stl=walls:../DEM/walls.stl endTime=0.6 edit=CFD/system/controlDict:s/^deltaT\\x20.*/deltaT\\x200.0002\;/"
+    "inletVelocity=1.0 script=../DEM/in.liggghts_stl stl=walls:../DEM/walls.stl endTime=0.6 edit=CFD/system/controlDict:s/^deltaT\\\\x20.*/deltaT\\\\x200.0002\;/"
     "grep -q 'particles 3280 (lost 0, outside the mesh 0)' log.cpmFoam && grep -q 'so the coupling takes the general path' log.cpmFoam \
      && ${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0063614 --area 3.0615e-4 --from 0.1 --rtol 0.04 --sigmas 2.5 \
      && ${CHECK_COUPLED} continuity log.cpmFoam")
+  # ... and with ErgunTestMPI's kind of wall, a zcylinder primitive of the arcs' radius (the
+  # facets lie 0.19 mm inside it, less than a bead's radius): the wall check passes it (cell
+  # centres on both sides of the axis are not on two sides of the wall) and the beads stay in
+  coupled_test(coupled_fluidized_cylinder_primitive_dem 1 packedBedCylinder
+    "inletVelocity=1.0 script=../DEM/in.liggghts_stl stl=walls:../DEM/walls.stl endTime=0.02 edit=CFD/system/controlDict:s/^deltaT\\\\x20.*/deltaT\\\\x200.0002\;/ edit=DEM/in.liggghts_stl:s/mesh\\\\x20n_meshes\\\\x201\\\\x20meshes\\\\x20wallMesh/primitive\\\\x20type\\\\x201\\\\x20zcylinder\\\\x200.01\\\\x200\\\\x200/"
+    "grep -q 'particles 3280 (lost 0, outside the mesh 0)' log.cpmFoam && ! grep -q 'cuts through the mesh' log.cpmFoam")
   # a graded block (cells 3 times longer at the top) takes the general path too: Ergun as on the uniform box
   coupled_test(coupled_packed_bed_graded 1 packedBed
     "inletVelocity=0.05 edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/ edit=CFD/constant/couplingProperties:s/trilinear/divided/"

@@ -23,6 +23,7 @@ fluidised bed more than 4% from the weight (the issue's tolerances).
 """
 import argparse
 import math
+import os
 import re
 import subprocess
 import sys
@@ -57,8 +58,12 @@ def inlet_velocity(cfd):
     return lambda time: float(np.interp(time, t, u))
 
 
+# OpenFOAM's utilities need WM_PROJECT_DIR (Debian's package: /usr/share/openfoam)
+FOAM_ENV = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"))
+
+
 def run(cfd, *command):
-    subprocess.run(command, cwd=cfd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    subprocess.run(command, cwd=cfd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, env=FOAM_ENV)
 
 
 def main():
@@ -91,7 +96,7 @@ def main():
     eps = internal_field(cfd / args.time / "voidfraction")
     centres = internal_field(cfd / args.time / "C", vector=True)
     volume = None
-    for line in subprocess.run(["checkMesh"], cwd=cfd, capture_output=True, text=True).stdout.splitlines():
+    for line in subprocess.run(["checkMesh"], cwd=cfd, capture_output=True, text=True, env=FOAM_ENV).stdout.splitlines():
         if "Total volume" in line:
             volume = float(re.search(r"Total volume = ([0-9.]+(?:[eE][+-]?[0-9]+)?)", line).group(1))
     height = centres[:, 2].max() + (centres[:, 2].max() - centres[:, 2].min()) / (len(np.unique(np.round(centres[:, 2], 9))) - 1) / 2

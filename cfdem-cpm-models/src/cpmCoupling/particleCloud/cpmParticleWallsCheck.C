@@ -151,8 +151,7 @@ void Foam::cpmParticleCloud::checkParticleWallsMatchMesh() const
 
     // (2) No LIGGGHTS wall cuts through the mesh. A primitive (planes and
     //     cylinders are unbounded, so they may meet the boundary anywhere):
-    //     no two neighbouring cell centres lie on its two sides, i.e. their
-    //     vectors to its nearest points point opposite ways. A mesh wall:
+    //     no two neighbouring cell centres lie on its two sides. A mesh wall:
     //     every sampled triangle centroid within a face's size of a
     //     boundary face centre. Processor faces count too (their other
     //     cell's centre from the neighbour rank): a plane on the
@@ -165,12 +164,16 @@ void Foam::cpmParticleCloud::checkParticleWallsMatchMesh() const
             const labelUList& neighbour = mesh_.neighbour();
             const vectorField& centres = mesh_.cellCentres();
             label crossed = 0, first = -1;
+            // a and b on the wall's two sides: their nearest points lie in
+            // opposite directions, and no farther apart than the segment
+            // (the wall meets it). The second half tells two centres on
+            // either side of a cylinder's axis, far from its wall, apart.
             const auto parts = [&](const point& a, const point& b)
             {
                 vector toA, toB;
                 wall.towards(a.cdata(), toA.data());
                 wall.towards(b.cdata(), toB.data());
-                return (toA & toB) < 0;
+                return (toA & toB) < 0 && mag(toA) + mag(toB) <= mag(b - a)*(1 + 1e-9);
             };
             forAll(neighbour, f)
             {
