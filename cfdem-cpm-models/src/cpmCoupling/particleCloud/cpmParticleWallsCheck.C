@@ -114,12 +114,14 @@ void Foam::cpmParticleCloud::checkParticleWallsMatchMesh() const
     for (std::size_t w = 0; w < walls.size(); ++w) names << (w ? ", " : "") << walls[w].name;
     const std::string listed = "its walls: " + names.str();
 
-    // (1) Each wall face of the mesh on a LIGGGHTS wall. At most 20,000
-    //     faces, evenly spread over them, are looked at (a start-up check).
+    // (1) Each wall face of the mesh on a LIGGGHTS wall. A start-up check:
+    //     at most 20,000 faces, evenly spread, are looked at, or 2,000 where
+    //     an STL wall's every triangle is measured against each.
     std::vector<std::size_t> wallFaces;
     for (std::size_t f = 0; f < faces.centre.size(); ++f)
         if (faces.wallPatch[f] >= 0) wallFaces.push_back(f);
-    const std::size_t stride = std::max<std::size_t>(1, wallFaces.size()/20000);
+    const bool meshWalls = std::any_of(walls.begin(), walls.end(), [](const auto& w) { return !w.towards; });
+    const std::size_t stride = std::max<std::size_t>(1, wallFaces.size()/(meshWalls ? 2000 : 20000));
     List<scalar> nearest(label((wallFaces.size() + stride - 1)/stride), GREAT);
     forAll(nearest, k)
         for (const auto& wall : walls)
