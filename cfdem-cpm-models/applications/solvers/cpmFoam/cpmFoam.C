@@ -195,8 +195,15 @@ int main(int argc, char *argv[])
 
             cloud.log(runTime);
             cpmFaultReport::setPhase("writing the results");
-            const bool written = runTime.write();
-            if (runTime.writeTime()) completeRestartPair(written);
+            bool written = runTime.write();
+            // A stop signal that lands in Time::operator++ between its reduce
+            // and its write-time test sets the write time of one rank only;
+            // the restart pair is collective, so the other ranks follow that
+            // rank: they write and end now too (a scheduled write time is
+            // every rank's, so only the signal's race parts them)
+            const bool pairTime = returnReduce(runTime.writeTime(), orOp<bool>());
+            if (pairTime && !runTime.writeTime()) written = runTime.writeAndEnd();
+            if (pairTime) completeRestartPair(written);
             runTime.printExecutionTime(Info);
         }
         // the end time is a restart pair too, off the write schedule or not,
