@@ -5,6 +5,7 @@
 #include "processorPolyPatch.H"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <sstream>
 
@@ -144,26 +145,30 @@ void Foam::cpmPolyCoupling::locateParts(const double* x, double r, long centre, 
         partCell[0] = centre;
         return;
     }
-    const bool allInCentre =
-        centre >= 0 && cells_.insideDepth(std::size_t(centre), x) >= std::sqrt(3.0)*0.5*r*(1 + 1e-12);
-    // A part whose distance to every face plane of the centre's cell,
-    // d_f + (r/2) s . n_f from the centre's own d_f, is <= 0 is in that cell:
-    // the face-plane test accepts up to 1e-9 of the cell's size, far above
-    // the rounding of either sum, so the shortcut gives walk()'s answer.
+    // The centre's distances d_f to its cell's face planes (insideDepth is
+    // -max d_f, the same sums). A part whose every d_f + (r/2) s . n_f is
+    // <= 0 is in that cell: the face-plane test accepts up to 1e-9 of the
+    // cell's size, far above the rounding of either sum, so the shortcut
+    // gives walk()'s answer.
     constexpr std::size_t kMaxFaces = 32;
     const std::size_t nFaces = centre >= 0 ? cells_.numCellFaces(std::size_t(centre)) : 0;
-    const bool bounded = !allInCentre && centre >= 0 && nFaces <= kMaxFaces;
+    const bool bounded = centre >= 0 && nFaces <= kMaxFaces;
     double d[kMaxFaces], an[kMaxFaces][3];
+    double depth = centre >= 0 && !bounded ? cells_.insideDepth(std::size_t(centre), x) : 0.0;
     if (bounded)
     {
         const double* planes = cells_.cellPlanes(std::size_t(centre));
+        double worst = -std::numeric_limits<double>::max();
         for (std::size_t f = 0; f < nFaces; ++f)
         {
             const double* n = planes + 4*f;
             d[f] = n[0]*x[0] + n[1]*x[1] + n[2]*x[2] - n[3];
+            worst = std::max(worst, d[f]);
             for (int a = 0; a < 3; ++a) an[f][a] = 0.5*r*n[a];
         }
+        depth = -worst;
     }
+    const bool allInCentre = centre >= 0 && depth >= std::sqrt(3.0)*0.5*r*(1 + 1e-12);
     for (int part = 0; part < 27; ++part)
     {
         if (allInCentre || part == 13)
@@ -171,7 +176,7 @@ void Foam::cpmPolyCoupling::locateParts(const double* x, double r, long centre, 
             partCell[part] = centre;
             continue;
         }
-        if (bounded)
+        if (bounded)   // (not allInCentre here)
         {
             const int s0 = part % 3 - 1, s1 = (part/3) % 3 - 1, s2 = part/9 - 1;
             bool inside = true;
