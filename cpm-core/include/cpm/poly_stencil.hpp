@@ -1,0 +1,156 @@
+// cpm-core: the particle stencil of docs/model.md section 4 on a PolyMesh
+// (issue 29; docs/cpm-core.md, "Meshes": the stencil on a PolyMesh).
+//
+// On the uniform Grid a particle's stencil is the trilinear block of the 8
+// cell centres around it, folded at the walls (grid.hpp). On a PolyMesh the
+// same block is found from the mesh's own connectivity: for a point in a
+// hexahedral cell c, the face of each of c's three face pairs on the point's
+// side of c meet at one vertex V of c, and the cells around V are the block.
+// Its weights are the trilinear ones in the point's local coordinates in the
+// hexahedron of their centres (Newton's inverse of the trilinear map, exact
+// in one step where the centres form a box). A boundary face folds its side
+// of the block onto the cell: the missing centre is the cell's centre
+// mirrored in its boundary face, as the Grid's ghost cell is, and its weight
+// goes to the cell. So on a uniform mesh the weights are the Grid's to
+// round-off (tests PolyStencil.*), and on any structured hexahedral mesh a
+// linear field is interpolated exactly between the centres.
+//
+// Where no such block exists (an O-grid's block corners, where 3 or 5 cells
+// meet an edge; a cell that is not a hexahedron; a centre hexahedron the
+// point is not inside of), the weights fall back to inverse distance over
+// the cells that share V (for a cell that is not a hexahedron, its vertex
+// nearest the point). Both kinds of weights are positive and sum to 1, so
+// the mapping, the same weights transposed, conserves the particle volume.
+//
+// A face-normal field (one value per face along its normal out of its owner,
+// as polyFaceNormalGradient() gives) is interpolated as the Grid interpolates
+// a face-staggered vector: along each of the home cell's directions, linear
+// between the two faces of that direction of the block's cells in c's layer,
+// with the other two directions' trilinear weights; the vector is the one
+// whose components along the three interpolated face normals are the three
+// interpolated values. Without the block (the fallback) it is the
+// interpolation of OpenFOAM's cell reconstruction (fvc::reconstruct).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "cpm/poly_mesh.hpp"
+#include "cpm/surface_walls.hpp"
+
+namespace cpm {
+
+// The most cells one stencil holds: a fallback vertex shared by more
+// (snappyHexMesh's refinement interfaces) keeps its nearest cells.
+constexpr int kPolyStencilCells = 24;
+
+struct PolyStencil {
+  std::int32_t homeCell = -1;   // the cell holding the point (section 5)
+  int size = 0;                 // cells in cell[] / weight[]; a cell may repeat (folded corners)
+  bool trilinear = false;       // the block's trilinear weights (else inverse distance)
+  bool staggered = false;       // face[] / faceWeight[] hold the face-staggered interpolation
+  std::array<std::int32_t, kPolyStencilCells> cell{};
+  std::array<double, kPolyStencilCells> weight{};
+  // Per home-cell direction d, 8 faces and their weights, the sign of the
+  // face's normal against the direction included: value_d = sum w g_f and
+  // normal_d = sum w n_f over them.
+  std::array<std::array<std::int32_t, 8>, 3> face{};
+  std::array<std::array<double, 8>, 3> faceWeight{};
+};
+
+class PolyStencilMesh {
+ public:
+  // Keeps a reference to `mesh`, which must outlive it.
+  explicit PolyStencilMesh(const PolyMesh& mesh);
+
+  const PolyMesh& mesh() const { return mesh_; }
+  // The stencil of point p in cell c (the caller located it: PolyMesh::cellOf).
+  void stencil(std::size_t c, const double* p, PolyStencil& out) const;
+  // Locates p from `hint` and fills `out`; false (out.homeCell = -1) when p
+  // is in no cell.
+  bool locate(const double* p, long hint, PolyStencil& out) const;
+
+  // c is a hexahedron: 6 quadrilateral faces in 3 pairs that share no point.
+  bool isHexahedron(std::size_t c) const { return directions_[c].valid; }
+  // The cells that share point i.
+  const std::int64_t* pointCellsBegin(std::size_t i) const { return pointCells_.data() + pointCellStart_[i]; }
+  const std::int64_t* pointCellsEnd(std::size_t i) const { return pointCells_.data() + pointCellStart_[i + 1]; }
+
+  // OpenFOAM's fvc::reconstruct of a face-normal field g (per face, along
+  // its normal out of the owner): per cell, (sum S_f S_f / |S_f|)^-1 sum S_f g_f
+  // over all its faces. cellVectors: 3 per cell.
+  void reconstruct(const double* faceNormalValues, double* cellVectors) const;
+  // The face-normal field g at the stencil's point (the header comment);
+  // `reconstructed` is reconstruct(g), read only where !s.staggered.
+  Vec3 faceVector(const PolyStencil& s, const double* faceNormalValues, const double* reconstructed) const;
+
+  // A hexahedron's points in the order of a trilinear map, bx + 2 by + 4 bz
+  // (its first face counter-cyclic as the mesh lists it, then the point
+  // across the edge from each); c must be a hexahedron.
+  std::array<std::int64_t, 8> hexPoints(std::size_t c) const;
+
+  std::size_t bytes() const;
+
+ private:
+  // A hexahedron's three pairs of opposite faces, [d][0] and [d][1].
+  struct Directions {
+    bool valid = false;
+    std::array<std::array<std::int64_t, 2>, 3> faces{};
+  };
+  // A block of 2 x 2 x 2 cells (their centres mirrored in the boundary
+  // where it has fewer) and p's local coordinates in the hexahedron of the
+  // centres, not clamped.
+  struct Block {
+    std::array<std::int32_t, 8> source{};   // the cell of each corner, bx + 2 by + 4 bz
+    Vec3 xi = Vec3::Zero();
+  };
+  // The block about `vertex`, where c's faces `side` meet: false where the
+  // cells about it are no such block.
+  bool solveBlock(std::size_t c, const double* p, const std::array<std::int64_t, 3>& side, std::int64_t vertex,
+                  Block& block) const;
+  std::int64_t commonVertex(const std::array<std::int64_t, 3>& side) const;   // -1: none
+  void inverseDistance(std::size_t c, const double* p, std::int64_t vertex, PolyStencil& out) const;
+  void staggeredFaces(std::size_t c, const double* p, PolyStencil& out,
+                      const std::array<std::int32_t, 8>& blockCell, const std::array<double, 8>& blockWeight) const;
+  Vec3 outwardNormal(std::size_t c, std::int64_t f) const;   // unit normal of f out of c
+
+  const PolyMesh& mesh_;
+  std::vector<Directions> directions_;
+  std::vector<std::int64_t> pointCellStart_, pointCells_;
+  std::vector<double> reconstructInverse_;   // 9 per cell, row-major
+};
+
+// The stencil volume of each cell, W_c: the integral of its weight w_c(p)
+// over where particle centres can be (the mesh, less a band of width
+// `reach` along the walls), so that a uniform packing of centres maps to
+// eps_s,c = sum_i w_ic V_i / W_c, one value in every cell. On a uniform
+// mesh W_c is V_c (and V_c f_c with the walls' reachable fractions f_c of
+// surface_walls.hpp: the fold gives a wall cell h - r of h along its
+// normal). On a graded or O-grid mesh the weights of a cell spread over its
+// neighbours' centres, so V_c is not what it collects: on an O-grid W_c / V_c
+// runs from 0.72 (the square's corners) to 1.15 (where its blocks meet;
+// docs/cpm-core.md "Meshes"). Cells clear of every wall are integrated by
+// 2-point Gauss on each eighth of the hexahedron (exact where the cell's
+// eighths lie in one block each, as on a uniform mesh), scaled to V_c; cells
+// within `reach` of a wall, and cells that are not hexahedra, by a lattice
+// of wallSamplesPerAxis^3 points over their bounding box.
+std::vector<double> stencilVolumes(const PolyStencilMesh& stencils, const std::vector<SurfaceWall>& walls, double reach,
+                                   int wallSamplesPerAxis = 16);
+
+// Interpolation (section 4) of a cell field with N values per cell, and
+// the mapping, its transpose: cellSums[c * stride + k] += w_c values[k].
+template <int N>
+inline void polyInterpolate(const PolyStencil& s, const double* field, double* out) {
+  for (int k = 0; k < N; ++k) out[k] = 0.0;
+  for (int q = 0; q < s.size; ++q)
+    for (int k = 0; k < N; ++k) out[k] += s.weight[q] * field[static_cast<std::size_t>(s.cell[q]) * N + k];
+}
+template <int N, int Stride>
+inline void polyMap(const PolyStencil& s, const double* values, double* cellSums) {
+  for (int q = 0; q < s.size; ++q)
+    for (int k = 0; k < N; ++k) cellSums[static_cast<std::size_t>(s.cell[q]) * Stride + k] += s.weight[q] * values[k];
+}
+
+}  // namespace cpm
