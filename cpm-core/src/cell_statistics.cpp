@@ -33,23 +33,9 @@ inline void addMapped(const Grid& grid, const ParticleStencil& s, const double* 
 // cell[kMass .. kVelocitySquared] (the home cell's sums, or a copy of them).
 inline void addStatistics(const Grid& grid, const ParticleStencil& s, const double* r, const double* u, double mass,
                           double* cell) {
-  using namespace cellsum;
   double d[3];
   for (int a = 0; a < 3; ++a) d[a] = r[a] - grid.cellCentreCoordinate(a, s.axis[a].cell);
-  cell[kMass] += mass;
-  cell[kCount] += 1.0;
-  for (int a = 0; a < 3; ++a) {
-    cell[kMassPosition + a] += mass * d[a];
-    cell[kMomentum + a] += mass * u[a];
-    for (int b = 0; b < 3; ++b) cell[kPositionVelocity + 3 * a + b] += mass * d[a] * u[b];
-  }
-  cell[kSecondMoment + 0] += mass * d[0] * d[0];
-  cell[kSecondMoment + 1] += mass * d[1] * d[1];
-  cell[kSecondMoment + 2] += mass * d[2] * d[2];
-  cell[kSecondMoment + 3] += mass * d[0] * d[1];
-  cell[kSecondMoment + 4] += mass * d[0] * d[2];
-  cell[kSecondMoment + 5] += mass * d[1] * d[2];
-  cell[kVelocitySquared] += mass * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  addCellMoments(d, u, mass, cell);
 }
 
 }  // namespace
@@ -198,30 +184,33 @@ CellStatistics finaliseCell(const double* sum, const Vec3& cellCentre, double mi
 
 void finaliseCellStatistics(const Grid& grid, const double* sums, const StatisticsOptions& options,
                             CellFields& out) {
-  using namespace cellsum;
   const double invCellVolume = 1.0 / grid.cellVolume();
   const double minEdge = grid.minSpacing();
   out.nonFiniteCells = 0;
-  for (std::size_t c = 0; c < grid.numCells(); ++c) {
-    const double* sum = sums + c * kCellSumStride;
-    double total = 0.0;   // NaN and Inf survive the sum
-    for (int k = 0; k < kCellSumStride; ++k) total += sum[k];
-    if (!std::isfinite(total) && out.nonFiniteCells++ == 0) out.firstNonFiniteCell = c;
-    out.epsS[c] = sum[kMappedVolume] * invCellVolume;   // eq. 18
-    const double mappedMass = sum[kMappedMass];
-    out.bulkDensity[c] = mappedMass * invCellVolume;
-    for (int a = 0; a < 3; ++a)   // U_s,c, section 7a [choice]: mass-weighted mapped mean
-      out.solidsVelocity[3 * c + a] = mappedMass > 0.0 ? sum[kMappedMomentum + a] / mappedMass : 0.0;
+  for (std::size_t c = 0; c < grid.numCells(); ++c)
+    finaliseCellInto(c, sums + c * kCellSumStride, grid.cellCentre(c), invCellVolume, minEdge, options, out);
+}
 
-    const CellStatistics st = finaliseCell(sum, grid.cellCentre(c), minEdge, options);
-    out.mass[c] = st.mass;
-    out.count[c] = st.count;
-    out.theta[c] = st.theta;
-    out.fluctuationTheta[c] = st.fluctuationTheta;
-    Eigen::Map<Vec3>(&out.centreOfMass[3 * c]) = st.centreOfMass;
-    Eigen::Map<Vec3>(&out.meanVelocity[3 * c]) = st.meanVelocity;
-    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&out.velocityGradient[9 * c]) = st.velocityGradient;
-  }
+void finaliseCellInto(std::size_t c, const double* sum, const Vec3& cellCentre, double invCellVolume, double minEdge,
+                      const StatisticsOptions& options, CellFields& out) {
+  using namespace cellsum;
+  double total = 0.0;   // NaN and Inf survive the sum
+  for (int k = 0; k < kCellSumStride; ++k) total += sum[k];
+  if (!std::isfinite(total) && out.nonFiniteCells++ == 0) out.firstNonFiniteCell = c;
+  out.epsS[c] = sum[kMappedVolume] * invCellVolume;   // eq. 18
+  const double mappedMass = sum[kMappedMass];
+  out.bulkDensity[c] = mappedMass * invCellVolume;
+  for (int a = 0; a < 3; ++a)   // U_s,c, section 7a [choice]: mass-weighted mapped mean
+    out.solidsVelocity[3 * c + a] = mappedMass > 0.0 ? sum[kMappedMomentum + a] / mappedMass : 0.0;
+
+  const CellStatistics st = finaliseCell(sum, cellCentre, minEdge, options);
+  out.mass[c] = st.mass;
+  out.count[c] = st.count;
+  out.theta[c] = st.theta;
+  out.fluctuationTheta[c] = st.fluctuationTheta;
+  Eigen::Map<Vec3>(&out.centreOfMass[3 * c]) = st.centreOfMass;
+  Eigen::Map<Vec3>(&out.meanVelocity[3 * c]) = st.meanVelocity;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&out.velocityGradient[9 * c]) = st.velocityGradient;
 }
 
 }  // namespace cpm

@@ -117,6 +117,28 @@ struct CellFields {
 
 void clearCellSums(double* sums, std::size_t numCells);
 
+// The statistics part of one particle (entries kMass .. kVelocitySquared of
+// its home cell's sums, or a copy of them): d = r - x_c, the position
+// relative to the home cell's centre. Shared by the Grid and the PolyMesh
+// (poly_statistics.hpp), so both take the same moments.
+inline void addCellMoments(const double d[3], const double* u, double mass, double* cell) {
+  using namespace cellsum;
+  cell[kMass] += mass;
+  cell[kCount] += 1.0;
+  for (int a = 0; a < 3; ++a) {
+    cell[kMassPosition + a] += mass * d[a];
+    cell[kMomentum + a] += mass * u[a];
+    for (int b = 0; b < 3; ++b) cell[kPositionVelocity + 3 * a + b] += mass * d[a] * u[b];
+  }
+  cell[kSecondMoment + 0] += mass * d[0] * d[0];
+  cell[kSecondMoment + 1] += mass * d[1] * d[1];
+  cell[kSecondMoment + 2] += mass * d[2] * d[2];
+  cell[kSecondMoment + 3] += mass * d[0] * d[1];
+  cell[kSecondMoment + 4] += mass * d[0] * d[2];
+  cell[kSecondMoment + 5] += mass * d[1] * d[2];
+  cell[kVelocitySquared] += mass * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+}
+
 // Adds particle (r, u, m, V) with stencil s to the sums (layout above).
 void accumulateParticle(const Grid& grid, const ParticleStencil& s, const double* r, const double* u, double mass,
                         double volume, double* sums);
@@ -141,6 +163,12 @@ CellStatistics finaliseCell(const double* cellSums, const Vec3& cellCentre, doub
 // directions with eigenvalue <= eigenvalueFloor or <= lambda_max /
 // maxCondition are dropped. rank (if given) gets the number kept.
 Mat3 regularisedInverse(const Mat3& g, double eigenvalueFloor, double maxCondition, int* rank = nullptr);
+
+// Cell c's fields in out from its sums: eps_s and the bulk density (the
+// mapped volume and mass times invCellVolume), U_s, and finaliseCell's
+// statistics; a non-finite sum is counted in out.nonFiniteCells.
+void finaliseCellInto(std::size_t c, const double* cellSums, const Vec3& cellCentre, double invCellVolume,
+                      double minCellEdge, const StatisticsOptions& options, CellFields& out);
 
 // Sums of every cell -> eps_s, U_s and the section 5 statistics in out
 // (out must have grid.numCells() cells; stress fields are left untouched).

@@ -74,6 +74,8 @@ class PolyStencilMesh {
 
   // c is a hexahedron: 6 quadrilateral faces in 3 pairs that share no point.
   bool isHexahedron(std::size_t c) const { return directions_[c].valid; }
+  // A hexahedron's d-th pair of opposite faces (d < 3; c a hexahedron).
+  const std::array<std::int64_t, 2>& oppositeFaces(std::size_t c, int d) const { return directions_[c].faces[d]; }
   // The cells that share point i.
   const std::int64_t* pointCellsBegin(std::size_t i) const { return pointCells_.data() + pointCellStart_[i]; }
   const std::int64_t* pointCellsEnd(std::size_t i) const { return pointCells_.data() + pointCellStart_[i + 1]; }
