@@ -20,7 +20,8 @@ add_library(cpm_core STATIC
   src/poly_mesh.cpp
   src/poly_operators.cpp
   src/poly_stencil.cpp
-  src/poly_statistics.cpp)
+  src/poly_statistics.cpp
+  src/poly_stepper.cpp)
 add_library(cpm::core ALIAS cpm_core)
 target_include_directories(cpm_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

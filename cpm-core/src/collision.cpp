@@ -148,6 +148,15 @@ LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity,
   return out;
 }
 
+bool capCellViscousStress(CellFields& cells, std::size_t c, double cap) {
+  const double coefficient = cells.viscousCoefficient[c];
+  if (!(coefficient > cap)) return false;
+  const double scale = cap / coefficient;
+  for (int k = 0; k < 9; ++k) cells.viscousStress[9 * c + k] *= scale;
+  cells.viscousCoefficient[c] = cap;
+  return true;
+}
+
 std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells,
                              const CellBox* counted) {
   if (!(maxDiffusionNumber > 0.0)) return 0;
@@ -156,12 +165,8 @@ std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNum
   const double factor = maxDiffusionNumber / (dt * inverseSquares);
   std::size_t capped = 0;
   for (std::size_t c = 0; c < cells.numCells(); ++c) {
-    const double cap = factor * cells.bulkDensity[c];   // [choice]: nu dt sum 1/h^2 <= maxDiffusionNumber
-    const double coefficient = cells.viscousCoefficient[c];
-    if (!(coefficient > cap)) continue;
-    const double scale = cap / coefficient;
-    for (int k = 0; k < 9; ++k) cells.viscousStress[9 * c + k] *= scale;
-    cells.viscousCoefficient[c] = cap;
+    // [choice]: nu dt sum 1/h^2 <= maxDiffusionNumber
+    if (!capCellViscousStress(cells, c, factor * cells.bulkDensity[c])) continue;
     if (counted) {
       const auto ijk = grid.ijk(c);
       if (!counted->contains(ijk[0], ijk[1], ijk[2])) continue;
@@ -242,23 +247,26 @@ std::size_t viscousCellForces(const Grid& grid, const double* tau, const double*
   return cut;
 }
 
+void packCollisionCell(const CellFields& cells, std::size_t c, double invCellVolume, RelativeReference reference,
+                       double* out) {
+  const double eps = cells.epsS[c];
+  const double perVolume = eps > 0.0 ? invCellVolume / eps : 0.0;   // eq. 29: 1 / (eps_s,c V_cell)
+  const double bulk = cells.bulkDensity[c];
+  const double velocityScale = reference == RelativeReference::MassWeighted ? bulk : 1.0;
+  out[0] = eps;
+  for (int a = 0; a < 3; ++a) {
+    out[1 + a] = velocityScale * cells.solidsVelocity[3 * c + a];   // U_s, or the momentum per volume
+    out[4 + a] = cells.viscousForce[3 * c + a] * perVolume;
+  }
+  out[7] = bulk;
+}
+
 void CollisionFieldStorage::pack(const Grid& grid, const CellFields& cells, const FaceVectorField& pressureGradient,
                                  const FaceVectorField& epsGradient, RelativeReference reference) {
   cell.resize(kCollisionCellStride * grid.numCells());
   const double invCellVolume = 1.0 / grid.cellVolume();
-  for (std::size_t c = 0; c < grid.numCells(); ++c) {
-    double* out = &cell[kCollisionCellStride * c];
-    const double eps = cells.epsS[c];
-    const double perVolume = eps > 0.0 ? invCellVolume / eps : 0.0;   // eq. 29: 1 / (eps_s,c V_cell)
-    const double bulk = cells.bulkDensity[c];
-    const double velocityScale = reference == RelativeReference::MassWeighted ? bulk : 1.0;
-    out[0] = eps;
-    for (int a = 0; a < 3; ++a) {
-      out[1 + a] = velocityScale * cells.solidsVelocity[3 * c + a];   // U_s, or the momentum per volume
-      out[4 + a] = cells.viscousForce[3 * c + a] * perVolume;
-    }
-    out[7] = bulk;
-  }
+  for (std::size_t c = 0; c < grid.numCells(); ++c)
+    packCollisionCell(cells, c, invCellVolume, reference, &cell[kCollisionCellStride * c]);
   for (int a = 0; a < 3; ++a) {
     face[a].resize(kCollisionFaceStride * grid.numFaces(a));
     for (std::size_t f = 0; f < grid.numFaces(a); ++f) {
@@ -268,23 +276,11 @@ void CollisionFieldStorage::pack(const Grid& grid, const CellFields& cells, cons
   }
 }
 
-ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, const CollisionFields& fields,
-                                  const Vec3& velocity, double mass, double volume, double dt,
-                                  const CollisionOptions& options) {
-  // One pass over the corners: eps_s|_i, sum_c w_ic U_s,c and sum_c w_ic F_c / (eps_s,c V_cell).
-  double atParticle[kCollisionCellStride];
-  interpolateFixed<kCollisionCellStride>(grid, s, fields.cell, atParticle);
+ParticleCollision collisionFromInterpolated(const double* atParticle, const Vec3& gradP, const Vec3& gradEps,
+                                           const Vec3& velocity, double mass, double volume, double dt,
+                                           const CollisionOptions& options) {
   ParticleCollision out;
   if (options.pressurePart) {
-    Vec3 gradP, gradEps;
-    for (int a = 0; a < 3; ++a) {   // section 7a: [grad p_s]_i and [grad eps_s]_i from the faces
-      double pair[kCollisionFaceStride] = {0.0, 0.0};   // d p_s / d x_a, d eps_s / d x_a
-      forEachFaceNode(grid, s, a, [&](std::size_t f, double w) {
-        addScaled<kCollisionFaceStride>(pair, w, fields.face[a] + kCollisionFaceStride * f);
-      });
-      gradP[a] = pair[0];
-      gradEps[a] = pair[1];
-    }
     if (options.packing == PackingCorrection::Implicit) {   // section 7c: the solve's velocity, as it is
       out.pressureChange = gradP;
     } else {
@@ -309,6 +305,25 @@ ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, co
   if (options.viscousPart)   // eqs. 29-30: du_II = dt F_i / m_i, F_i = V_i sum_c w_ic F_c / (eps_s,c V_cell)
     out.viscousChange = dt * volume / mass * Vec3(atParticle[4], atParticle[5], atParticle[6]);
   return out;
+}
+
+ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, const CollisionFields& fields,
+                                  const Vec3& velocity, double mass, double volume, double dt,
+                                  const CollisionOptions& options) {
+  // One pass over the corners: eps_s|_i, sum_c w_ic U_s,c and sum_c w_ic F_c / (eps_s,c V_cell).
+  double atParticle[kCollisionCellStride];
+  interpolateFixed<kCollisionCellStride>(grid, s, fields.cell, atParticle);
+  Vec3 gradP = Vec3::Zero(), gradEps = Vec3::Zero();
+  if (options.pressurePart)
+    for (int a = 0; a < 3; ++a) {   // section 7a: [grad p_s]_i and [grad eps_s]_i from the faces
+      double pair[kCollisionFaceStride] = {0.0, 0.0};   // d p_s / d x_a, d eps_s / d x_a
+      forEachFaceNode(grid, s, a, [&](std::size_t f, double w) {
+        addScaled<kCollisionFaceStride>(pair, w, fields.face[a] + kCollisionFaceStride * f);
+      });
+      gradP[a] = pair[0];
+      gradEps[a] = pair[1];
+    }
+  return collisionFromInterpolated(atParticle, gradP, gradEps, velocity, mass, volume, dt, options);
 }
 
 CollisionCounts applyCollisionUpdates(const Grid& grid, const CollisionFields& fields, const ParticleArrays& p,

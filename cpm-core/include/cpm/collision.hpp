@@ -138,6 +138,9 @@ LimitedCorrection limitPressureCorrection(const Vec3& duI, const Vec3& velocity,
 // owned cells).
 std::size_t capViscousStress(const Grid& grid, double dt, double maxDiffusionNumber, CellFields& cells,
                              const CellBox* counted = nullptr);
+// The cap of one cell: its coefficient limited to `cap` (the viscous
+// stress scaled with it); true when it was capped.
+bool capCellViscousStress(CellFields& cells, std::size_t c, double cap);
 
 // What ViscousLimit::Stick needs: the cells' mapped solids velocity U_s
 // (3 per cell) and mapped solids mass per volume rho_p eps_s, and dt.
@@ -189,6 +192,19 @@ struct ParticleCollision {
   bool limited = false;
   bool wrongDirection = false;
 };
+
+// One cell's kCollisionCellStride entries of CollisionFieldStorage::cell
+// (the layout above), V_cell = 1 / invCellVolume (a PolyMesh's own per cell).
+void packCollisionCell(const CellFields& cells, std::size_t c, double invCellVolume, RelativeReference reference,
+                       double* out);
+
+// Sections 7a + 7b for one particle from what the mesh interpolated to it:
+// the packed cell entries at the particle (kCollisionCellStride values,
+// sum_c w_ic of the layout above) and [grad p_s]_i, [grad eps_s]_i. The
+// Grid's collisionUpdate below and the PolyMesh's (poly_stepper.hpp) share it.
+ParticleCollision collisionFromInterpolated(const double* atParticle, const Vec3& gradP, const Vec3& gradEps,
+                                           const Vec3& velocity, double mass, double volume, double dt,
+                                           const CollisionOptions& options);
 
 // Sections 7a + 7b for one particle of mass m and volume V with velocity u'.
 ParticleCollision collisionUpdate(const Grid& grid, const ParticleStencil& s, const CollisionFields& fields,
