@@ -7,9 +7,10 @@
 // steps phase by phase; the table gives the median over repeats.
 //
 // usage: cpm_core_bench [--particles N] [--steps S] [--repeats R] [--warmup W] [--stress ss|hc|lun]
-//                       [--sorted yes|no] [--correction both|pressure|viscous|none]
+//                       [--sorted yes|no] [--correction both|pressure|viscous|none] [--mesh uniform|general]
 //                       (sorted:    particles in memory in cell order after the warm-up, default yes; correction: the
-//                       parts of the collision update, as fix cpm's keyword)
+//                       parts of the collision update, as fix cpm's keyword; mesh: the Grid's Stepper, the fast
+//                       path, or the general path's PolyStepper on the same cells as a PolyMesh, issue 29)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "cpm/cpm.hpp"
@@ -29,6 +31,7 @@ struct Args {
   std::string stress = "ss";
   bool sorted = true;
   std::string correction = "both";
+  bool general = false;
 };
 
 Args parse(int argc, char** argv) {
@@ -42,6 +45,7 @@ Args parse(int argc, char** argv) {
     else if (key == "--stress") a.stress = value;
     else if (key == "--sorted") a.sorted = value != "no";
     else if (key == "--correction") a.correction = value;
+    else if (key == "--mesh" && (value == "uniform" || value == "general")) a.general = value == "general";
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       std::exit(2);
@@ -106,14 +110,43 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
-  const cpm::Grid grid({0.0, 0.0, 0.0}, {0.015, 0.15, 0.45}, {3, 15, 45});
-  cpm::StepperOptions options;
-  options.stressModel = args.stress;
-  options.collision.pressurePart = args.correction == "both" || args.correction == "pressure";
-  options.collision.viscousPart = args.correction == "both" || args.correction == "viscous";
-  cpm::Stepper stepper(grid, options, args.particles);
+// The phases of one step, timed; the Grid's Stepper checks its walls in a
+// phase of their own, the PolyStepper after the drift and in endStep (as
+// fix cpm steps), so its walls are in the first and fourth phases.
+constexpr int kPhases = 5;
+template <class S>
+cpm::StepReport timedStep(S& stepper, const cpm::ParticleArrays& p, const cpm::ParticleForcing& forcing,
+                          double t[kPhases]) {
+  cpm::StepReport last;
+  const auto t0 = Clock::now();
+  if constexpr (std::is_same_v<S, cpm::PolyStepper>)
+    stepper.beginStep(p, forcing, true);
+  else
+    stepper.beginStep(p, forcing);
+  stepper.kickBeforeStatistics(p, forcing);   // in the order the options set (stepper.hpp)
+  const auto t1 = Clock::now();
+  stepper.accumulate(p);
+  const auto t2 = Clock::now();
+  stepper.finalise();
+  const auto t3 = Clock::now();
+  stepper.kickAfterStatistics(p, forcing);
+  if constexpr (std::is_same_v<S, cpm::PolyStepper>)
+    last = stepper.endStep(p);
+  else
+    last = stepper.applyCollisions(p);
+  const auto t4 = Clock::now();
+  if constexpr (!std::is_same_v<S, cpm::PolyStepper>) last.wallCollisions = stepper.applyWalls(p);
+  const auto t5 = Clock::now();
+  t[0] += seconds(t0, t1);
+  t[1] += seconds(t1, t2);
+  t[2] += seconds(t2, t3);
+  t[3] += seconds(t3, t4);
+  t[4] += seconds(t4, t5);
+  return last;
+}
+
+template <class S>
+int run(const Args& args, const cpm::Grid& grid, const cpm::StepperOptions& options, S& stepper) {
   Bed bed = packedBed(grid, args.particles);
   cpm::ParticleForcing forcing;
   forcing.gravity = cpm::Vec3(0.0, 0.0, -9.81);
@@ -124,31 +157,11 @@ int main(int argc, char** argv) {
   // the second half kick is in the first phase with statistics_velocity full, in the fourth with half
   const char* names[] = {"verlet half kick + drift", "map + cell sums", "finalise: statistics, stress, faces",
                          "second kick + collision update", "walls"};
-  constexpr int kPhases = 5;
   std::vector<double> perPhase[kPhases], total;
   cpm::StepReport last;
   for (int r = 0; r < args.repeats; ++r) {
     double t[kPhases] = {0, 0, 0, 0, 0};
-    for (int s = 0; s < args.steps; ++s) {
-      const auto t0 = Clock::now();
-      stepper.beginStep(p, forcing);
-      stepper.kickBeforeStatistics(p, forcing);   // in the order the options set (stepper.hpp)
-      const auto t1 = Clock::now();
-      stepper.accumulate(p);
-      const auto t2 = Clock::now();
-      stepper.finalise();
-      const auto t3 = Clock::now();
-      stepper.kickAfterStatistics(p, forcing);
-      last = stepper.applyCollisions(p);
-      const auto t4 = Clock::now();
-      last.wallCollisions = stepper.applyWalls(p);
-      const auto t5 = Clock::now();
-      t[0] += seconds(t0, t1);
-      t[1] += seconds(t1, t2);
-      t[2] += seconds(t2, t3);
-      t[3] += seconds(t3, t4);
-      t[4] += seconds(t4, t5);
-    }
+    for (int s = 0; s < args.steps; ++s) last = timedStep(stepper, p, forcing, t);
     const double scale = 1e9 / (static_cast<double>(args.steps) * args.particles);
     double sum = 0.0;
     for (int k = 0; k < kPhases; ++k) {
@@ -159,8 +172,10 @@ int main(int argc, char** argv) {
   }
 
   const auto& eps = stepper.cells().epsS;
-  std::printf("cpm_core_bench: %zu particles, grid 3 x 15 x 45 (Table 3 box), stress %s, dt %g s\n", args.particles,
-              args.stress.c_str(), options.dt);
+  std::printf("cpm_core_bench: %zu particles, grid 3 x 15 x 45 (Table 3 box), stress %s, dt %g s, %s\n", args.particles,
+              args.stress.c_str(), options.dt,
+              args.general ? "general path (PolyStepper on the grid as a PolyMesh; walls in phases 1 and 4)"
+                           : "uniform grid (Stepper)");
   std::printf("  %d warm-up steps, %d repeats x %d steps; median of repeats; %s in memory; max eps_s %.3f\n",
               args.warmup, args.repeats, args.steps, args.sorted ? "sorted by cell" : "random order", *std::max_element(eps.begin(), eps.end()));
   std::printf("  last step: %zu limited corrections, %zu wall collisions\n\n", last.limitedCorrections,
@@ -171,4 +186,26 @@ int main(int argc, char** argv) {
   const double simSecondPerWall = median(total) * 1e-9 * args.particles / options.dt;
   std::printf("\n  = %.2f s wall per simulated second (particle side only, 1 core)\n", simSecondPerWall);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  const cpm::Grid grid({0.0, 0.0, 0.0}, {0.015, 0.15, 0.45}, {3, 15, 45});
+  cpm::StepperOptions options;
+  options.stressModel = args.stress;
+  options.collision.pressurePart = args.correction == "both" || args.correction == "pressure";
+  options.collision.viscousPart = args.correction == "both" || args.correction == "viscous";
+  if (args.general) {
+    const cpm::PolyMesh mesh(cpm::gridAsPolyMesh(grid));
+    std::vector<cpm::SurfaceWall> planes;
+    for (int a = 0; a < 3; ++a) {
+      const std::string name = std::string(1, "xyz"[a]) + "plane";
+      planes.push_back(cpm::primitiveWall(name, {grid.lo(a)}, true));
+      planes.push_back(cpm::primitiveWall(name, {grid.hi(a)}, false));
+    }
+    cpm::PolyStepper stepper(mesh, planes, options);
+    return run(args, grid, options, stepper);
+  }
+  cpm::Stepper stepper(grid, options, args.particles);
+  return run(args, grid, options, stepper);
 }

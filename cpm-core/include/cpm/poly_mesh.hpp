@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "cpm/views.hpp"
@@ -134,5 +135,15 @@ class PolyMesh final : public CellLocator {
   Vec3 bucketSize_;
   std::vector<std::int64_t> bucketStart_, bucketCells_;
 };
+
+// A structured nx x ny x nz mesh of hexahedra in OpenFOAM's layout (internal
+// faces first, each face's normal out of its owner, the boundary faces axis
+// by axis), cell i + nx (j + ny k) as the Grid's, its points at at(i, j, k)
+// of the lattice: graded boxes and mapped cylinders for the tests, and
+// ...
+PolyMeshData structuredHexMesh(int nx, int ny, int nz, const std::function<Vec3(double, double, double)>& at);
+// ... the uniform Grid as a PolyMesh (the general path on the fast path's
+// mesh: bench/cpm_core_bench --mesh general, PolyStepper's tests).
+PolyMeshData gridAsPolyMesh(const Grid& grid);
 
 }  // namespace cpm
