@@ -10,7 +10,7 @@
 namespace cpm {
 
 std::size_t accumulatePolyCellSums(const PolyStencilMesh& stencils, const ParticleArrays& p, double* sums,
-                                   std::int32_t* homeCell) {
+                                   std::int32_t* homeCell, PolyStencilKey* keys) {
   const PolyMesh& mesh = stencils.mesh();
   clearCellSums(sums, mesh.numCells());
   std::size_t outside = 0;
@@ -18,11 +18,13 @@ std::size_t accumulatePolyCellSums(const PolyStencilMesh& stencils, const Partic
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double* r = p.position.at(i);
     const double* u = p.velocity.at(i);
-    if (!stencils.locate(r, homeCell[i], s)) {
+    const long c = stencils.mesh().cellOf(r, homeCell[i]);
+    if (c < 0) {
       homeCell[i] = -1;
       ++outside;
       continue;
     }
+    stencils.stencil(static_cast<std::size_t>(c), r, s, false, keys ? keys + i : nullptr);   // the mapping: cell weights only
     homeCell[i] = s.homeCell;
     const double mass = p.mass[i];
     const double mapped[5] = {sphereVolume(p.radius[i]), mass, mass * u[0], mass * u[1], mass * u[2]};

@@ -83,6 +83,28 @@ PolyStencilMesh::PolyStencilMesh(const PolyMesh& mesh) : mesh_(mesh) {
   std::vector<std::int64_t> fill(pointCellStart_.begin(), pointCellStart_.end() - 1);
   for (std::size_t c = 0; c < nCells; ++c)
     for (std::int64_t i : cellPoints[c]) pointCells_[fill[i]++] = static_cast<std::int64_t>(c);
+  // What a stencil reads of the mesh, once: unit face normals, each
+  // hexahedron's axes and face planes, and its 8 blocks.
+  faceUnitNormal_.resize(3 * mesh.numFaces());
+  for (std::size_t f = 0; f < mesh.numFaces(); ++f)
+    Eigen::Map<Vec3>(faceUnitNormal_.data() + 3 * f) = mesh.faceArea(f).normalized();
+  cellAxes_.assign(9 * nCells, 0.0);
+  cellFacePlanes_.assign(24 * nCells, 0.0);
+  blocks_.resize(8 * nCells);
+  for (std::size_t c = 0; c < nCells; ++c) {
+    if (!directions_[c].valid) continue;
+    for (int d = 0; d < 3; ++d) {
+      const auto& pair = directions_[c].faces[d];
+      Eigen::Map<Vec3>(cellAxes_.data() + 9 * c + 3 * d) = mesh.faceCentre(pair[1]) - mesh.faceCentre(pair[0]);
+      for (int side = 0; side < 2; ++side) {
+        double* plane = cellFacePlanes_.data() + 24 * c + 8 * d + 4 * side;
+        const Vec3 n = outwardNormal(c, pair[side]);
+        for (int a = 0; a < 3; ++a) plane[a] = n[a];
+        plane[3] = n.dot(mesh.faceCentre(pair[side]));
+      }
+    }
+    for (int sides = 0; sides < 8; ++sides) blocks_[8 * c + sides] = buildBlock(c, sides);
+  }
 }
 
 Vec3 PolyStencilMesh::outwardNormal(std::size_t c, std::int64_t f) const {
@@ -90,74 +112,96 @@ Vec3 PolyStencilMesh::outwardNormal(std::size_t c, std::int64_t f) const {
   return mesh_.owner(static_cast<std::size_t>(f)) == static_cast<std::int64_t>(c) ? n : Vec3(-n);
 }
 
-bool PolyStencilMesh::locate(const double* p, long hint, PolyStencil& out) const {
+bool PolyStencilMesh::locate(const double* p, long hint, PolyStencil& out, bool withFaces) const {
   const long c = mesh_.cellOf(p, hint);
   if (c < 0) {
-    out = PolyStencil{};
+    out.homeCell = -1;
+    out.size = 0;
+    out.trilinear = out.staggered = false;
     return false;
   }
-  stencil(static_cast<std::size_t>(c), p, out);
+  stencil(static_cast<std::size_t>(c), p, out, withFaces);
   return true;
 }
 
-std::int64_t PolyStencilMesh::commonVertex(const std::array<std::int64_t, 3>& side) const {
-  for (const std::int64_t* q = mesh_.facePointsBegin(side[0]); q != mesh_.facePointsEnd(side[0]); ++q)
-    if (faceHasPoint(mesh_, side[1], *q) && faceHasPoint(mesh_, side[2], *q)) return *q;
-  return -1;
+void PolyStencilMesh::stencilFromKey(std::size_t c, const double* p, const PolyStencilKey& key, PolyStencil& out) const {
+  if (key.block < 0) {
+    stencil(c, p, out, true);
+    return;
+  }
+  const Block& block = blocks_[static_cast<std::size_t>(key.block)];
+  out.homeCell = static_cast<std::int32_t>(c);
+  out.size = 8;
+  out.trilinear = true;
+  out.staggered = false;
+  const Vec3& t = key.xi;
+  std::array<double, 8> w;
+  for (int o = 0; o < 8; ++o) {
+    w[o] = (o & 1 ? t[0] : 1.0 - t[0]) * (o & 2 ? t[1] : 1.0 - t[1]) * (o & 4 ? t[2] : 1.0 - t[2]);
+    out.cell[o] = block.source[o];
+    out.weight[o] = w[o];
+  }
+  if (block.staggered) staggeredFaces(c, Vec3(p[0], p[1], p[2]), block, w, out);
 }
 
-void PolyStencilMesh::stencil(std::size_t c, const double* p, PolyStencil& out) const {
-  out = PolyStencil{};
+void PolyStencilMesh::stencil(std::size_t c, const double* p, PolyStencil& out, bool withFaces,
+                              PolyStencilKey* key) const {
+  if (key) key->block = -1;
+  // only the fields the stencil sets (its arrays are filled up to size, and
+  // face[] only where staggered): a reset of the whole struct would cost a
+  // good part of a stencil
   out.homeCell = static_cast<std::int32_t>(c);
+  out.size = 0;
+  out.trilinear = out.staggered = false;
   const Vec3 x(p[0], p[1], p[2]);
   std::int64_t vertex = -1;
-  const Directions& dir = directions_[c];
-  if (dir.valid) {
+  if (directions_[c].valid) {
     // The block of the centre hexahedron that holds p: first guess, the
     // face of each pair on p's side of c's centre (the lower face on the
     // centre plane itself, as the Grid's lower pair there); where p's local
     // coordinate along d is below 0 (a curved mesh's centre surfaces are not
     // c's planes) the block on the other side of d, at most three times,
     // keeping the block p is least outside of.
-    const Vec3 centre = mesh_.cellCentre(c);
-    std::array<std::int64_t, 3> side;
-    for (int d = 0; d < 3; ++d) {
-      const Vec3 axis = mesh_.faceCentre(dir.faces[d][1]) - mesh_.faceCentre(dir.faces[d][0]);
-      side[d] = axis.dot(x - centre) > 0.0 ? dir.faces[d][1] : dir.faces[d][0];
-    }
-    Block best, block;
+    const Vec3 offset = x - mesh_.cellCentre(c);
+    int sides = 0;
+    for (int d = 0; d < 3; ++d)
+      if (Eigen::Map<const Vec3>(cellAxes_.data() + 9 * c + 3 * d).dot(offset) > 0.0) sides |= 1 << d;
+    const Block* best = nullptr;
+    Vec3 bestXi = Vec3::Zero(), xi;
     double bestExcess = std::numeric_limits<double>::max();
     for (int attempt = 0; attempt < 4; ++attempt) {
-      const std::int64_t v = commonVertex(side);
-      if (v < 0) break;
-      if (vertex < 0) vertex = v;
-      if (!solveBlock(c, p, side, v, block)) break;
+      const Block& block = blocks_[8 * c + sides];
+      if (vertex < 0) vertex = block.vertex;
+      if (!block.valid || !localCoordinates(block, x, xi)) break;
       double excess = 0.0;
-      for (int d = 0; d < 3; ++d) excess = std::max({excess, -block.xi[d], block.xi[d] - 1.0});
+      for (int d = 0; d < 3; ++d) excess = std::max({excess, -xi[d], xi[d] - 1.0});
       if (excess < bestExcess) {
         bestExcess = excess;
-        best = block;
+        best = &block;
+        bestXi = xi;
       }
       if (excess <= 1e-12) break;
-      bool flipped = false;
+      int flip = 0;
       for (int d = 0; d < 3; ++d)
-        if (block.xi[d] < 0.0) {
-          side[d] = side[d] == dir.faces[d][0] ? dir.faces[d][1] : dir.faces[d][0];
-          flipped = true;
-        }
-      if (!flipped) break;
+        if (xi[d] < 0.0) flip |= 1 << d;
+      if (flip == 0) break;
+      sides ^= flip;
     }
-    if (bestExcess <= kLocalCoordinateSlack) {
+    if (best && bestExcess <= kLocalCoordinateSlack) {
       out.size = 8;
       out.trilinear = true;
+      const Vec3 t = bestXi.cwiseMax(0.0).cwiseMin(1.0);
       std::array<double, 8> w;
       for (int o = 0; o < 8; ++o) {
-        const Vec3 xi = best.xi.cwiseMax(0.0).cwiseMin(1.0);
-        w[o] = (o & 1 ? xi[0] : 1.0 - xi[0]) * (o & 2 ? xi[1] : 1.0 - xi[1]) * (o & 4 ? xi[2] : 1.0 - xi[2]);
-        out.cell[o] = best.source[o];
+        w[o] = (o & 1 ? t[0] : 1.0 - t[0]) * (o & 2 ? t[1] : 1.0 - t[1]) * (o & 4 ? t[2] : 1.0 - t[2]);
+        out.cell[o] = best->source[o];
         out.weight[o] = w[o];
       }
-      staggeredFaces(c, p, out, best.source, w);
+      if (withFaces && best->staggered) staggeredFaces(c, x, *best, w, out);
+      if (key) {
+        key->block = static_cast<std::int32_t>(best - blocks_.data());
+        key->xi = t;
+      }
       return;
     }
   }
@@ -175,9 +219,15 @@ void PolyStencilMesh::stencil(std::size_t c, const double* p, PolyStencil& out) 
   inverseDistance(c, p, vertex, out);
 }
 
-bool PolyStencilMesh::solveBlock(std::size_t c, const double* p, const std::array<std::int64_t, 3>& side,
-                                 std::int64_t vertex, Block& block) const {
-  const Vec3 x(p[0], p[1], p[2]);
+PolyStencilMesh::Block PolyStencilMesh::buildBlock(std::size_t c, int sides) const {
+  Block block;
+  const Directions& dir = directions_[c];
+  std::array<std::int64_t, 3> side;
+  for (int d = 0; d < 3; ++d) side[d] = dir.faces[d][(sides >> d) & 1];
+  for (const std::int64_t* q = mesh_.facePointsBegin(side[0]); q != mesh_.facePointsEnd(side[0]); ++q)
+    if (faceHasPoint(mesh_, side[1], *q) && faceHasPoint(mesh_, side[2], *q)) block.vertex = *q;
+  if (block.vertex < 0) return block;
+  const std::int64_t vertex = block.vertex;
   std::array<Vec3, 3> normal, onFace;   // c's side faces: out of c, and a point on each
   int wallMask = 0;
   for (int d = 0; d < 3; ++d) {
@@ -193,7 +243,7 @@ bool PolyStencilMesh::solveBlock(std::size_t c, const double* p, const std::arra
   const std::int64_t* around = pointCellsBegin(static_cast<std::size_t>(vertex));
   const int count = static_cast<int>(pointCellsEnd(static_cast<std::size_t>(vertex)) - around);
   const int walls = (wallMask & 1) + ((wallMask >> 1) & 1) + ((wallMask >> 2) & 1);
-  if (count != 1 << (3 - walls)) return false;
+  if (count != 1 << (3 - walls)) return block;
   std::array<int, 8> octant;
   octant.fill(-1);
   for (int i = 0; i < count; ++i)
@@ -229,7 +279,7 @@ bool PolyStencilMesh::solveBlock(std::size_t c, const double* p, const std::arra
   std::array<std::int32_t, 8> blockCell;
   blockCell.fill(-1);
   for (int i = 0; i < count; ++i) {
-    if (octant[i] < 0 || (octant[i] & wallMask) != 0 || blockCell[octant[i]] >= 0) return false;
+    if (octant[i] < 0 || (octant[i] & wallMask) != 0 || blockCell[octant[i]] >= 0) return block;
     blockCell[octant[i]] = static_cast<std::int32_t>(around[i]);
   }
 
@@ -259,8 +309,85 @@ bool PolyStencilMesh::solveBlock(std::size_t c, const double* p, const std::arra
     corner[o] = centre;
   }
 
-  // Newton's inverse of the trilinear map of the corners.
-  Vec3& xi = block.xi;
+  block.corner = corner;
+  block.valid = true;
+  // a parallelepiped (a uniform or graded box): the trilinear map is affine
+  const Vec3 e[3] = {corner[1] - corner[0], corner[2] - corner[0], corner[4] - corner[0]};
+  double size = 0.0, misfit = 0.0;
+  for (int o = 0; o < 8; ++o) {
+    Vec3 affine = corner[0];
+    for (int d = 0; d < 3; ++d)
+      if (o & (1 << d)) affine += e[d];
+    misfit = std::max(misfit, (corner[o] - affine).norm());
+    size = std::max(size, (corner[o] - corner[0]).norm());
+  }
+  Eigen::Matrix3d edges;
+  for (int d = 0; d < 3; ++d) edges.col(d) = e[d];
+  const double det = edges.determinant();
+  if (misfit <= 1e-12 * size && std::abs(det) > 1e-30 * size * size * size) {
+    block.affine = true;
+    block.inverse = edges.inverse();
+  }
+  // the face-staggered part: the layer cells' faces along each of c's directions
+  block.staggered = true;
+  for (int d = 0; d < 3 && block.staggered; ++d) {
+    const Vec3 axis = Eigen::Map<const Vec3>(cellAxes_.data() + 9 * c + 3 * d);
+    int q = 0;
+    for (int o = 0; o < 8 && block.staggered; ++o) {
+      if (o & (1 << d)) continue;   // c's layer along d
+      const auto cell = static_cast<std::size_t>(block.source[o]);
+      const Directions& dx = directions_[cell];
+      if (!dx.valid) {
+        block.staggered = false;
+        break;
+      }
+      // the pair of the layer's cell that runs along c's direction d
+      int best = -1;
+      double bestCosine = 0.5;
+      for (int e2 = 0; e2 < 3; ++e2) {
+        const Vec3 ax = mesh_.faceCentre(dx.faces[e2][1]) - mesh_.faceCentre(dx.faces[e2][0]);
+        const double cosine = ax.dot(axis) / (ax.norm() * axis.norm());
+        if (std::abs(cosine) > bestCosine) {
+          bestCosine = std::abs(cosine);
+          best = e2;
+        }
+      }
+      if (best < 0) {
+        block.staggered = false;
+        break;
+      }
+      const Vec3 ax = mesh_.faceCentre(dx.faces[best][1]) - mesh_.faceCentre(dx.faces[best][0]);
+      const bool flipped = ax.dot(axis) < 0.0;
+      for (const std::int64_t f : {dx.faces[best][flipped ? 1 : 0], dx.faces[best][flipped ? 0 : 1]}) {
+        block.face[d][q] = static_cast<std::int32_t>(f);
+        block.sign[d][q] = mesh_.faceArea(static_cast<std::size_t>(f)).dot(axis) < 0.0 ? -1 : 1;
+        ++q;
+      }
+    }
+  }
+  // faces of one normal per direction (a box, graded or not): the
+  // interpolated normals are those, whatever the weights, and so is the
+  // matrix a face vector is solved with
+  block.constantNormals = block.staggered;
+  Eigen::Matrix3d normals;
+  for (int d = 0; d < 3 && block.constantNormals; ++d) {
+    const auto normalOf = [&](int q) {
+      return Vec3(block.sign[d][q] * Eigen::Map<const Vec3>(faceUnitNormal_.data() + 3 * static_cast<std::size_t>(block.face[d][q])));
+    };
+    for (int q = 1; q < 8; ++q) block.constantNormals = block.constantNormals && (normalOf(q) - normalOf(0)).norm() <= 1e-12;
+    normals.row(d) = normalOf(0).transpose();
+  }
+  if (block.constantNormals) block.normalsInverse = normals.inverse();
+  return block;
+}
+
+bool PolyStencilMesh::localCoordinates(const Block& block, const Vec3& x, Vec3& xi) const {
+  if (block.affine) {
+    xi = block.inverse * (x - block.corner[0]);
+    return true;
+  }
+  // Newton's inverse of the trilinear map of the corners
+  const auto& corner = block.corner;
   xi = Vec3::Constant(0.5);
   for (int iteration = 0; iteration < 20; ++iteration) {
     Vec3 at = Vec3::Zero();
@@ -287,47 +414,33 @@ bool PolyStencilMesh::solveBlock(std::size_t c, const double* p, const std::arra
   return true;
 }
 
-void PolyStencilMesh::staggeredFaces(std::size_t c, const double* p, PolyStencil& out,
-                                     const std::array<std::int32_t, 8>& source, const std::array<double, 8>& w) const {
-  const Vec3 x(p[0], p[1], p[2]);
-  const Directions& dc = directions_[c];
+void PolyStencilMesh::staggeredFaces(std::size_t c, const Vec3& x, const Block& block, const std::array<double, 8>& w,
+                                     PolyStencil& out) const {
+  Eigen::Matrix3d normals;
   for (int d = 0; d < 3; ++d) {
-    const std::int64_t minus = dc.faces[d][0], plus = dc.faces[d][1];
-    const Vec3 axis = mesh_.faceCentre(plus) - mesh_.faceCentre(minus);
     // c's local coordinate between its two faces of d, from the face planes
-    const double toMinus = outwardNormal(c, minus).dot(mesh_.faceCentre(minus) - x);
-    const double toPlus = outwardNormal(c, plus).dot(mesh_.faceCentre(plus) - x);
+    const double* minus = cellFacePlanes_.data() + 24 * c + 8 * d;
+    const double* plus = minus + 4;
+    const double toMinus = minus[3] - (minus[0] * x[0] + minus[1] * x[1] + minus[2] * x[2]);
+    const double toPlus = plus[3] - (plus[0] * x[0] + plus[1] * x[1] + plus[2] * x[2]);
     const double frac = std::clamp(toMinus / (toMinus + toPlus), 0.0, 1.0);
+    Vec3 n = Vec3::Zero();
     int q = 0;
     for (int o = 0; o < 8; ++o) {
-      if (o & (1 << d)) continue;   // c's layer along d
-      const auto cell = static_cast<std::size_t>(source[o]);
-      const Directions& dx = directions_[cell];
-      if (!dx.valid) return;   // out.staggered stays false
-      // the pair of the layer's cell that runs along c's direction d
-      int best = -1;
-      double bestCosine = 0.5;
-      for (int e = 0; e < 3; ++e) {
-        const Vec3 ax = mesh_.faceCentre(dx.faces[e][1]) - mesh_.faceCentre(dx.faces[e][0]);
-        const double cosine = ax.dot(axis) / (ax.norm() * axis.norm());
-        if (std::abs(cosine) > bestCosine) {
-          bestCosine = std::abs(cosine);
-          best = e;
-        }
-      }
-      if (best < 0) return;
-      const Vec3 ax = mesh_.faceCentre(dx.faces[best][1]) - mesh_.faceCentre(dx.faces[best][0]);
-      const bool flipped = ax.dot(axis) < 0.0;
-      const std::int64_t lower = dx.faces[best][flipped ? 1 : 0], upper = dx.faces[best][flipped ? 0 : 1];
+      if (o & (1 << d)) continue;
       const double layerWeight = w[o] + w[o | (1 << d)];
-      for (const auto& [f, weight] : {std::pair{lower, layerWeight * (1.0 - frac)}, std::pair{upper, layerWeight * frac}}) {
-        const double sign = mesh_.faceArea(static_cast<std::size_t>(f)).dot(axis) < 0.0 ? -1.0 : 1.0;
-        out.face[d][q] = static_cast<std::int32_t>(f);
-        out.faceWeight[d][q] = sign * weight;
+      for (const double part : {1.0 - frac, frac}) {
+        const std::int32_t f = block.face[d][q];
+        const double weight = block.sign[d][q] * layerWeight * part;
+        out.face[d][q] = f;
+        out.faceWeight[d][q] = weight;
+        if (!block.constantNormals) n += weight * Eigen::Map<const Vec3>(faceUnitNormal_.data() + 3 * static_cast<std::size_t>(f));
         ++q;
       }
     }
+    normals.row(d) = n.transpose();
   }
+  out.normalsInverse = block.constantNormals ? block.normalsInverse : Eigen::Matrix3d(normals.inverse());
   out.staggered = true;
 }
 
@@ -372,20 +485,13 @@ Vec3 PolyStencilMesh::faceVector(const PolyStencil& s, const double* g, const do
     polyInterpolate<3>(s, reconstructed, v.data());
     return v;
   }
-  Eigen::Matrix3d normals;
   Vec3 along;
   for (int d = 0; d < 3; ++d) {
-    Vec3 n = Vec3::Zero();
     double value = 0.0;
-    for (int q = 0; q < 8; ++q) {
-      const auto f = static_cast<std::size_t>(s.face[d][q]);
-      n += s.faceWeight[d][q] * mesh_.faceArea(f).normalized();
-      value += s.faceWeight[d][q] * g[f];
-    }
-    normals.row(d) = n.transpose();
+    for (int q = 0; q < 8; ++q) value += s.faceWeight[d][q] * g[s.face[d][q]];
     along[d] = value;
   }
-  return normals.inverse() * along;
+  return s.normalsInverse * along;
 }
 
 std::array<std::int64_t, 8> PolyStencilMesh::hexPoints(std::size_t c) const {
@@ -501,7 +607,7 @@ std::vector<double> stencilVolumes(const PolyStencilMesh& stencils, const std::v
       for (auto& sample : samples) sample.second *= mesh.cellVolume(c) / static_cast<double>(inside);
     }
     for (const auto& [p, w] : samples) {
-      stencils.stencil(c, p.data(), s);
+      stencils.stencil(c, p.data(), s, false);
       for (int q = 0; q < s.size; ++q) volume[static_cast<std::size_t>(s.cell[q])] += w * s.weight[q];
     }
   }
@@ -509,9 +615,10 @@ std::vector<double> stencilVolumes(const PolyStencilMesh& stencils, const std::v
 }
 
 std::size_t PolyStencilMesh::bytes() const {
-  return directions_.capacity() * sizeof(Directions) +
+  return directions_.capacity() * sizeof(Directions) + blocks_.capacity() * sizeof(Block) +
          (pointCellStart_.capacity() + pointCells_.capacity()) * sizeof(std::int64_t) +
-         reconstructInverse_.capacity() * sizeof(double);
+         (reconstructInverse_.capacity() + faceUnitNormal_.capacity() + cellAxes_.capacity() + cellFacePlanes_.capacity()) *
+             sizeof(double);
 }
 
 }  // namespace cpm

@@ -73,7 +73,8 @@ std::size_t PolyStepper::beginStep(const ParticleArrays& p, const ParticleForcin
 
 void PolyStepper::accumulate(const ParticleArrays& p) {
   homeCell_.resize(p.size(), -1);
-  outside_ = accumulatePolyCellSums(stencils_, p, cellSums_.data(), homeCell_.data());   // sections 4, 5 (a)
+  stencilKeys_.resize(p.size());
+  outside_ = accumulatePolyCellSums(stencils_, p, cellSums_.data(), homeCell_.data(), stencilKeys_.data());   // sections 4, 5 (a)
   firstOutside_ = 0;
   if (outside_ > 0)
     while (homeCell_[firstOutside_] >= 0) ++firstOutside_;
@@ -111,7 +112,7 @@ StepReport PolyStepper::endStep(const ParticleArrays& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (homeCell_[i] < 0) continue;   // in no cell: accumulate() counted it; nothing to interpolate
     double* r = p.position.at(i);
-    stencils_.stencil(static_cast<std::size_t>(homeCell_[i]), r, s);   // the positions of accumulate()
+    stencils_.stencilFromKey(static_cast<std::size_t>(homeCell_[i]), r, stencilKeys_[i], s);   // the positions of accumulate()
     double atParticle[kCollisionCellStride];
     polyInterpolate<kCollisionCellStride>(s, collisionCells_.data(), atParticle);
     Vec3 gradP = Vec3::Zero(), gradEps = Vec3::Zero();

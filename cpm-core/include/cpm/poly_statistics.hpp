@@ -19,8 +19,9 @@ namespace cpm {
 // holds one entry per particle: on entry the cell to start its search from
 // (its last one; -1: none), on return the cell holding it, or -1 when it is
 // in no cell, which then adds nothing. Returns the number of those.
+// keys (not nullptr): each particle's stencil key, for the collision update.
 std::size_t accumulatePolyCellSums(const PolyStencilMesh& stencils, const ParticleArrays& particles, double* sums,
-                                   std::int32_t* homeCell);
+                                   std::int32_t* homeCell, PolyStencilKey* keys = nullptr);
 
 // The smallest edge of each cell, for the spread threshold of section 5: a
 // hexahedron's smallest distance between the centres of opposite faces;

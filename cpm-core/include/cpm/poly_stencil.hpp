@@ -37,6 +37,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "cpm/poly_mesh.hpp"
 #include "cpm/surface_walls.hpp"
 
@@ -58,6 +60,19 @@ struct PolyStencil {
   // normal_d = sum w n_f over them.
   std::array<std::array<std::int32_t, 8>, 3> face{};
   std::array<std::array<double, 8>, 3> faceWeight{};
+  // The inverse of the matrix whose rows are the interpolated face normals
+  // of the three directions: the vector from its three components.
+  Eigen::Matrix3d normalsInverse = Eigen::Matrix3d::Zero();
+};
+
+// What a trilinear stencil was made of: its block (8 c + sides; -1: the
+// fallback) and the clamped local coordinates. A caller that keeps it per
+// particle between the mapping and the collision update (the positions do
+// not change between them) rebuilds the stencil from it without the search
+// (PolyStencilMesh::stencilFromKey): 32 bytes per particle.
+struct PolyStencilKey {
+  std::int32_t block = -1;
+  Vec3 xi = Vec3::Zero();
 };
 
 class PolyStencilMesh {
@@ -67,10 +82,17 @@ class PolyStencilMesh {
 
   const PolyMesh& mesh() const { return mesh_; }
   // The stencil of point p in cell c (the caller located it: PolyMesh::cellOf).
-  void stencil(std::size_t c, const double* p, PolyStencil& out) const;
+  // Without faces, only the cell weights (a mapping needs no more; faceVector
+  // then reads the reconstruction).
+  // key (not nullptr) gets what stencilFromKey needs to make it again.
+  void stencil(std::size_t c, const double* p, PolyStencil& out, bool withFaces = true,
+               PolyStencilKey* key = nullptr) const;
+  // The stencil (with faces) of p in c from the key its stencil() gave, for
+  // the same p: the same weights, without the search.
+  void stencilFromKey(std::size_t c, const double* p, const PolyStencilKey& key, PolyStencil& out) const;
   // Locates p from `hint` and fills `out`; false (out.homeCell = -1) when p
   // is in no cell.
-  bool locate(const double* p, long hint, PolyStencil& out) const;
+  bool locate(const double* p, long hint, PolyStencil& out, bool withFaces = true) const;
 
   // c is a hexahedron: 6 quadrilateral faces in 3 pairs that share no point.
   bool isHexahedron(std::size_t c) const { return directions_[c].valid; }
@@ -101,27 +123,47 @@ class PolyStencilMesh {
     bool valid = false;
     std::array<std::array<std::int64_t, 2>, 3> faces{};
   };
-  // A block of 2 x 2 x 2 cells (their centres mirrored in the boundary
-  // where it has fewer) and p's local coordinates in the hexahedron of the
-  // centres, not clamped.
+  // The block of 2 x 2 x 2 cells about one vertex of a hexahedron c, the
+  // one where c's faces of `sides` meet (bit d: the upper face of pair d),
+  // built once per cell and side: the topology search and the mirrored
+  // centres are the costly part of a stencil. Corner o = bx + 2 by + 4 bz
+  // in c's frame (bit d: across c's side face of pair d).
   struct Block {
-    std::array<std::int32_t, 8> source{};   // the cell of each corner, bx + 2 by + 4 bz
-    Vec3 xi = Vec3::Zero();
+    bool valid = false;                      // the cells about the vertex form such a block
+    bool affine = false;                     // its centres form a parallelepiped: xi = inverse (p - corner[0])
+    bool staggered = false;                  // the layer cells are hexahedra aligned with c: face[] holds them
+    std::int64_t vertex = -1;                // where the side faces meet (the fallback's cells are about it)
+    std::array<std::int32_t, 8> source{};    // the cell of each corner (a mirrored corner: its cell)
+    std::array<Vec3, 8> corner{};            // the centres, mirrored in the boundary beyond a boundary side
+    Eigen::Matrix3d inverse = Eigen::Matrix3d::Zero();
+    // per direction d, for the 4 corners with bit d clear in order: their
+    // cell's lower and upper face along c's direction d, and the sign of
+    // each face's normal against it
+    std::array<std::array<std::int32_t, 8>, 3> face{};
+    std::array<std::array<std::int8_t, 8>, 3> sign{};
+    // the faces of each direction have one normal (a box): the matrix of
+    // the face vector's solve is the inverse of those, whatever the weights
+    bool constantNormals = false;
+    Eigen::Matrix3d normalsInverse = Eigen::Matrix3d::Zero();
   };
-  // The block about `vertex`, where c's faces `side` meet: false where the
-  // cells about it are no such block.
-  bool solveBlock(std::size_t c, const double* p, const std::array<std::int64_t, 3>& side, std::int64_t vertex,
-                  Block& block) const;
-  std::int64_t commonVertex(const std::array<std::int64_t, 3>& side) const;   // -1: none
+  Block buildBlock(std::size_t c, int sides) const;
+  // p's local coordinates in the hexahedron of the block's centres, not
+  // clamped; false where Newton's iteration fails (a degenerate block).
+  bool localCoordinates(const Block& block, const Vec3& p, Vec3& xi) const;
   void inverseDistance(std::size_t c, const double* p, std::int64_t vertex, PolyStencil& out) const;
-  void staggeredFaces(std::size_t c, const double* p, PolyStencil& out,
-                      const std::array<std::int32_t, 8>& blockCell, const std::array<double, 8>& blockWeight) const;
+  void staggeredFaces(std::size_t c, const Vec3& p, const Block& block, const std::array<double, 8>& weight,
+                      PolyStencil& out) const;
   Vec3 outwardNormal(std::size_t c, std::int64_t f) const;   // unit normal of f out of c
 
   const PolyMesh& mesh_;
   std::vector<Directions> directions_;
   std::vector<std::int64_t> pointCellStart_, pointCells_;
   std::vector<double> reconstructInverse_;   // 9 per cell, row-major
+  std::vector<double> faceUnitNormal_;       // 3 per face, out of its owner
+  // per hexahedron: its axes C_f1 - C_f0 of the 3 pairs (9), and the planes
+  // of its 6 faces out of it, pair by pair (n, n . C_f: 24)
+  std::vector<double> cellAxes_, cellFacePlanes_;
+  std::vector<Block> blocks_;                // 8 per cell (empty for a cell that is not a hexahedron)
 };
 
 // The stencil volume of each cell, W_c: the integral of its weight w_c(p)

@@ -77,6 +77,7 @@ class PolyStepper {
   // reconstructions (the stencil's fallback), and the packed cell fields
   std::vector<double> pressureGradient_, epsGradient_, pressureCells_, epsCells_, collisionCells_;
   std::vector<std::int32_t> homeCell_;
+  std::vector<PolyStencilKey> stencilKeys_;   // accumulate()'s stencils, for endStep()
   std::vector<double> halfStepVelocity_;
   std::size_t outside_ = 0, firstOutside_ = 0;
   std::size_t viscousCapped_ = 0;
