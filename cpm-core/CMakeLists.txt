@@ -21,7 +21,8 @@ add_library(cpm_core STATIC
   src/poly_operators.cpp
   src/poly_stencil.cpp
   src/poly_statistics.cpp
-  src/poly_stepper.cpp)
+  src/poly_stepper.cpp
+  src/openfoam_mesh.cpp)
 add_library(cpm::core ALIAS cpm_core)
 target_include_directories(cpm_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -20,6 +20,7 @@ add_executable(cpm_core_tests
   test_poly_operators.cpp
   test_poly_stencil.cpp
   test_poly_statistics.cpp
-  test_poly_stepper.cpp)
+  test_poly_stepper.cpp
+  test_openfoam_mesh.cpp)
 target_link_libraries(cpm_core_tests PRIVATE cpm::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(cpm_core_tests PROPERTIES LABELS unit)

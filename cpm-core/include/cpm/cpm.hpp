@@ -8,6 +8,7 @@
 #include "cpm/grid.hpp"
 #include "cpm/integrator.hpp"
 #include "cpm/mapping.hpp"
+#include "cpm/openfoam_mesh.hpp"
 #include "cpm/packing.hpp"
 #include "cpm/poly_mesh.hpp"
 #include "cpm/poly_operators.hpp"
