@@ -79,10 +79,12 @@ find_package(ZLIB REQUIRED)
 set(CPM_STYLE_SOURCES
     src/fix_cpm.cpp
     src/fix_cpm_checks.cpp
+    src/fix_cpm_on_mesh.cpp
     src/fix_cpm_halo.cpp)   # MPI, no LIGGGHTS headers
 set(CPM_STYLE_SUPPORT_SOURCES   # no LIGGGHTS headers: also unit-tested alone
     src/fix_cpm_options.cpp
     src/fix_cpm_stepper_options.cpp
+    src/fix_cpm_mesh.cpp
     src/cpm_cell_vtk.cpp)
 file(GLOB CPM_STYLE_HEADERS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.h")
 

@@ -291,6 +291,35 @@ if(TARGET cpmCouplingCheck)
   endforeach()
 endif()
 
+# (issue 29) fix cpm on an OpenFOAM O-grid (keyword 'mesh'; blockMesh makes
+# it): a dry bed settles in the cylinder, held by its primitive walls, at
+# the packing of eps_max from its height
+if(TARGET cpmCouplingCheck)
+  add_test(NAME liggghts_fix_cpm_cylinder_mesh_settle
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cylinder-cpm.sh ${LIGGGHTS_EXE} ${TEST_WORK}/cylinder_mesh_settle)
+  set_tests_properties(liggghts_fix_cpm_cylinder_mesh_settle PROPERTIES LABELS integration TIMEOUT 300)
+  # bad input on a mesh: each stops with its message, in the piped log too
+  function(cpm_mesh_error_test name np expected)
+    string(JOIN " " _vars ${ARGN})
+    add_test(NAME liggghts_fix_cpm_error_${name}
+      COMMAND bash ${CHECK_RUN} --np 0 --workdir ${TEST_WORK}/mesh_error_${name}
+              --copy ${PROJECT_SOURCE_DIR}/cases/tests/packedBedCylinder/CFD --pre "cd CFD && blockMesh > log.blockMesh 2>&1"
+              --fail --expect "${expected}"
+              -- bash -o pipefail -c "mpirun --oversubscribe -np ${np} ${LIGGGHTS_EXE} -in ${INPUTS}/in.cylinder_settle -echo none -var steps 10 ${_vars} 2>&1 | cat")
+    set_tests_properties(liggghts_fix_cpm_error_${name} PROPERTIES LABELS "integration;errors" TIMEOUT 120 PROCESSORS ${np})
+  endfunction()
+  cpm_mesh_error_test(mesh_wall_missing 1 "lies on none of the walls given by 'surface'" -var top 0.07)
+  # lattice points in the box's corners, beyond the cylinder's 10 mm
+  cpm_mesh_error_test(mesh_atoms_outside 1 "are in no cell of the mesh" -var bed_radius 0.012)
+  cpm_mesh_error_test(mesh_folder_missing 1 "ERROR: fix cpm: keyword 'mesh': OpenFOAM mesh file /nonexistent/points does not exist"
+    -var mesh /nonexistent)
+  cpm_mesh_error_test(mesh_and_cells 1 "keywords 'cells' and 'mesh' both give the cells" -var e1 cells -var e2 4 -var e3 4 -var e4 4)
+  cpm_mesh_error_test(mesh_option_not_yet 1 "the implicit packing correction (section 7c) is not available on a general mesh yet"
+    -var e1 packing -var e2 implicit)
+  cpm_mesh_error_test(mesh_unknown_primitive 1 "unknown primitive 'zcone'" -var side zcone)
+  cpm_mesh_error_test(mesh_two_ranks 2 "keyword 'mesh' runs on 1 rank so far")
+endif()
+
 # ---- coupled gas-particle runs: cpmFoam (issue 5) --------------------------
 if(TARGET cpmFoam)
   set(RUN_CASE bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/run-coupled-case.sh ${PROJECT_BINARY_DIR}/bin)

@@ -63,7 +63,7 @@ PolyStepper::PolyStepper(const PolyMesh& mesh, std::vector<SurfaceWall> walls, c
 }
 
 std::size_t PolyStepper::beginStep(const ParticleArrays& p, const ParticleForcing& forcing, bool withWalls) {
-  halfKickAndDrift(p, forcing, options_.dt);   // Table 2, steps 1-2
+  halfKickAndDrift(p, forcing, options_.dt, nullptr, nullptr, &largestDriftSpeedSquared_);   // Table 2, steps 1-2
   if (!withWalls) return 0;
   std::size_t impacts = 0;   // section 9, right after the drift
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -31,9 +31,11 @@
 #include "update.h"
 
 #include "cpm/mapping.hpp"
+#include "cpm/poly_stepper.hpp"
 #include "cpm/stepper.hpp"
 #include "cpm_cell_vtk.h"
 #include "fix_cpm_halo.h"
+#include "fix_cpm_mesh.h"
 #include "fix_cpm_stepper_options.h"
 
 using namespace LAMMPS_NS;
@@ -68,6 +70,7 @@ FixCPM::FixCPM(LAMMPS *lmp, int narg, char **arg)
   global_freq = 1;
   extvector = 0;
   restart_global = 1;   // the safeguard totals continue across restart files
+  if (!options_.meshPath.empty()) readMesh();
   resolveGridBounds();
   useCellSizeForAtomSorting();
 }
@@ -138,9 +141,11 @@ void FixCPM::printSafeguards() const
 {
   if (comm->me != 0 || safeguards_.steps == 0) return;
   const double particleSteps = safeguards_.particleSteps > 0 ? safeguards_.particleSteps : 1.0;
-  const cpm::Grid &g = halo_->whole();
-  double interiorFaces = 0.0;   // the stick limit acts on interior faces, 3 components each
-  for (int a = 0; a < 3; ++a) interiorFaces += 3.0 * double(g.cells(a) - 1) * double(g.numCells() / g.cells(a));
+  double interiorFaces = 0.0;   // the stick limit acts on interior faces, 3 components each (not on a mesh)
+  if (halo_) {
+    const cpm::Grid &g = halo_->whole();
+    for (int a = 0; a < 3; ++a) interiorFaces += 3.0 * double(g.cells(a) - 1) * double(g.numCells() / g.cells(a));
+  }
   const double faceSteps = double(safeguards_.steps) * std::max(interiorFaces, 1.0);
   char msg[512];
   snprintf(msg, sizeof msg,
@@ -178,6 +183,10 @@ void FixCPM::restart(char *buf)
 
 void FixCPM::resolveGridBounds()
 {
+  if (mesh_) {   // the mesh's bounding box
+    mesh_->boundingBox(gridLo_, gridHi_);
+    return;
+  }
   for (int d = 0; d < 3; ++d) {
     gridLo_[d] = options_.boundsFromBox ? domain->boxlo[d] : options_.bounds[2 * d];
     gridHi_[d] = options_.boundsFromBox ? domain->boxhi[d] : options_.bounds[2 * d + 1];
@@ -202,7 +211,10 @@ void FixCPM::useCellSizeForAtomSorting()
 void FixCPM::init()
 {
   resolveGridBounds();   // the box may have changed since the fix was defined
-  checkGridCoversBox();
+  if (mesh_)
+    checkMeshRun();
+  else
+    checkGridCoversBox();
   checkTimeStepPositive();
   checkNoOtherIntegrator();
   checkNoContactModels();
@@ -239,6 +251,7 @@ void FixCPM::buildStepper()
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
   meanDiameter_ = global[2] > 0 ? global[0] / global[2] : 0.0;
   meanDensity_ = global[2] > 0 ? global[1] / global[2] : 0.0;
+  if (mesh_) return buildMeshStepper();
   try {
     const cpm::Grid whole({gridLo_[0], gridLo_[1], gridLo_[2]}, {gridHi_[0], gridHi_[1], gridHi_[2]}, options_.cells);
     if (halo_) {
@@ -320,6 +333,7 @@ void FixCPM::followParticlesWithWindow()
 void FixCPM::setup(int)
 {
   checkNoAtomsLostAtSetup();
+  if (mesh_) return setupOnMesh();
   checkParticlesInsideGrid();
   followParticlesWithWindow();
   stepper_->accumulate(particleArrays());
@@ -382,7 +396,8 @@ void FixCPM::initial_integrate(int)
   const auto t = Clock::now();
   // Table 2 steps 1-2, then section 9 at once: an atom drifted past a wall
   // would be lost at the next exchange.
-  stepWallCollisions_ = stepper_->beginStep(particleArrays(), particleForcing(), true);
+  stepWallCollisions_ = mesh_ ? mesh_->stepper().beginStep(particleArrays(), particleForcing(), true)
+                              : stepper_->beginStep(particleArrays(), particleForcing(), true);
   lap(KICK_DRIFT_WALLS, t);
 }
 
@@ -394,6 +409,7 @@ void FixCPM::final_integrate()
     checkStepMovesLessThanACell();
     firstStepOfRun_ = false;
   }
+  if (mesh_) return finalIntegrateOnMesh();
   followParticlesWithWindow();
   const cpm::ParticleArrays p = particleArrays();
   // Table 2 step 5 gives u': before the statistics with statistics_velocity
@@ -428,9 +444,9 @@ void FixCPM::sumCellStatisticsOverRanks()
 // Every rank decides together: the first non-finite cell by global index.
 void FixCPM::stopIfCellSumsNotFinite()
 {
-  const cpm::CellFields &cells = stepper_->cells();
+  const cpm::CellFields &cells = mesh_ ? mesh_->stepper().cells() : stepper_->cells();
   long long count = static_cast<long long>(cells.nonFiniteCells), first = LLONG_MAX;
-  if (halo_->parallel()) {
+  if (halo_ && halo_->parallel()) {
     const cpm::Grid &window = stepper_->grid();
     const cpm::CellBox &box = halo_->window();
     const cpm::CellBox owned = halo_->ownedInWindow();
@@ -468,25 +484,30 @@ void FixCPM::stopIfCellSumsNotFinite()
 // Over the owned cells of every rank (each cell counted once).
 void FixCPM::updateGlobalOutput(long limited, long walls, std::size_t limitedFaces, std::size_t cappedCells)
 {
-  const cpm::CellFields &cells = stepper_->cells();
-  const cpm::Grid &window = stepper_->grid();
-  const cpm::CellBox owned = halo_->ownedInWindow();
   double maxEps = 0.0, massTheta = 0.0, mass = 0.0;
-  for (int k = owned.lo[2]; k < owned.hi[2]; ++k)
-    for (int j = owned.lo[1]; j < owned.hi[1]; ++j)
-      for (int i = owned.lo[0]; i < owned.hi[0]; ++i) {
-        const std::size_t c = window.index(i, j, k);
-        maxEps = std::max(maxEps, cells.epsS[c]);
-        massTheta += cells.mass[c] * cells.theta[c];
-        mass += cells.mass[c];
-      }
+  if (mesh_) {
+    mesh_->cellTotals(maxEps, massTheta, mass);
+  } else {
+    const cpm::CellFields &cells = stepper_->cells();
+    const cpm::Grid &window = stepper_->grid();
+    const cpm::CellBox owned = halo_->ownedInWindow();
+    for (int k = owned.lo[2]; k < owned.hi[2]; ++k)
+      for (int j = owned.lo[1]; j < owned.hi[1]; ++j)
+        for (int i = owned.lo[0]; i < owned.hi[0]; ++i) {
+          const std::size_t c = window.index(i, j, k);
+          maxEps = std::max(maxEps, cells.epsS[c]);
+          massTheta += cells.mass[c] * cells.theta[c];
+          mass += cells.mass[c];
+        }
+  }
   double local[7] = {double(limited), double(walls), massTheta, mass, double(limitedFaces), double(cappedCells),
                      double(atom->nlocal)};
   double global[7];
   MPI_Allreduce(local, global, 7, MPI_DOUBLE, MPI_SUM, world);
   reportLostAtoms(bigint(global[6]));
-  double most[2] = {maxEps, stepper_->largestDriftSpeed() * update->dt};   // the longest step of an atom [m]
-  if (halo_->parallel()) MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_DOUBLE, MPI_MAX, world);
+  const double speed = mesh_ ? mesh_->stepper().largestDriftSpeed() : stepper_->largestDriftSpeed();
+  double most[2] = {maxEps, speed * update->dt};   // the longest step of an atom [m]
+  if (halo_ && halo_->parallel()) MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_DOUBLE, MPI_MAX, world);
   maxEpsS_ = most[0];
   reportStepsLongerThanACell(most[1]);
   meanTheta_ = global[3] > 0.0 ? global[2] / global[3] : 0.0;
@@ -541,6 +562,7 @@ void FixCPM::writeCellFieldsIfDue()
 // it to the "Memory usage per processor" line; setup() prints the split.
 double FixCPM::memory_usage()
 {
+  if (mesh_) return mesh_->bytes();
   if (!stepper_) return 0.0;
   return double(stepper_->particleBufferBytes()) + double(stepper_->cellBufferBytes()) +
          double(halo_->exchange().bufferBytes());
@@ -564,7 +586,7 @@ void FixCPM::printMemory()
 // The spread over ranks of memory_usage() and of the windows (setup only).
 void FixCPM::printMemoryPerRank()
 {
-  if (!halo_->parallel()) return;
+  if (!halo_ || !halo_->parallel()) return;
   const double mine[2] = {memory_usage(), double(stepper_->grid().numCells())};
   double most[2], least[2];
   MPI_Allreduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, world);

@@ -29,7 +29,7 @@ FixStyle(cpm,FixCPM)
 #include "fix_cpm_options.h"
 
 namespace cpm { class Stepper; struct ParticleArrays; struct ParticleForcing; struct SubDomain; }
-namespace cfdcpm { class FixCpmHalo; }
+namespace cfdcpm { class FixCpmHalo; class FixCpmMesh; }
 
 namespace LAMMPS_NS {
 
@@ -63,6 +63,7 @@ class FixCPM : public Fix {
   // The smallest cell extent of the grid [m] (the checks' and the sort bin's length)
   double smallestCellSize() const
   {
+    if (meshCellSize_ > 0.0) return meshCellSize_;   // keyword 'mesh'
     double h = 1e300;
     for (int d = 0; d < 3; ++d) h = std::min(h, (gridHi_[d] - gridLo_[d]) / options_.cells[d]);
     return h;
@@ -79,6 +80,10 @@ class FixCPM : public Fix {
   double gridLo_[3], gridHi_[3];   // grid bounds actually used
   std::unique_ptr<cpm::Stepper> stepper_;   // on this rank's window of the grid
   std::unique_ptr<cfdcpm::FixCpmHalo> halo_;
+  // keyword 'mesh' (docs/fix_cpm.md "Any mesh"): the OpenFOAM mesh and its
+  // PolyStepper in place of the grid, its halo and its Stepper (1 rank)
+  std::unique_ptr<cfdcpm::FixCpmMesh> mesh_;
+  double meshCellSize_ = 0.0;
   // the traffic of the halos before the current one (each init(), e.g. in
   // write_restart, makes a new one), for printHaloTraffic()
   double haloSumsBefore_ = 0.0, haloBytesBefore_ = 0.0, haloMessagesBefore_ = 0.0;
@@ -122,6 +127,13 @@ class FixCPM : public Fix {
   void stopIfAnyRankFailed(const std::string &failure);
   void checkCouplingProperties();
   void checkParticlesInsideGrid();
+  // keyword 'mesh' (fix_cpm_mesh.cpp): what the grid's parts do, on the mesh
+  void readMesh();
+  void checkMeshRun();
+  void buildMeshStepper();
+  void setupOnMesh();
+  void finalIntegrateOnMesh();
+  void stopIfAtomsOutsideMesh(const char *when);
   void buildStepper();
   void buildStepperOnWindow(int margin);
   cpm::SubDomain subDomain() const;

@@ -17,6 +17,7 @@
 #include "cpm/dissipation.hpp"
 #include "cpm/number_text.hpp"
 #include "cpm/stress.hpp"
+#include "cpm/surface_walls.hpp"
 #include "cpm/walls.hpp"
 
 namespace cfdcpm {
@@ -105,6 +106,22 @@ const std::map<std::string, Handler>& handlers() {
          o.cells[0] = r.positiveInt("nx");
          o.cells[1] = r.positiveInt("ny");
          o.cells[2] = r.positiveInt("nz");
+       }},
+      {"mesh", [](ArgReader& r, FixCpmOptions& o) { o.meshPath = r.next("the OpenFOAM polyMesh folder"); }},
+      {"surface",
+       [](ArgReader& r, FixCpmOptions& o) {
+         r.choice("kind of surface", {"primitive"});
+         SurfaceOption s;
+         s.type = r.choice("primitive", cpm::primitiveWallNames());
+         const bool cylinder = s.type.find("cylinder") != std::string::npos;
+         if (cylinder) {
+           s.values.push_back(r.positive("the cylinder's radius"));
+           s.values.push_back(r.number("the axis' first coordinate"));
+           s.values.push_back(r.number("the axis' second coordinate"));
+         } else {
+           s.values.push_back(r.number("the plane's coordinate"));
+         }
+         o.surfaces.push_back(s);
        }},
       {"bounds",
        [](ArgReader& r, FixCpmOptions& o) {
@@ -281,6 +298,18 @@ void checkKeywordsOfSelectedModels(const std::vector<std::string>& given, const 
 
 }  // namespace
 
+namespace {
+
+// The checks of the model's keywords, whatever gives the cells.
+FixCpmOptions checkedRest(const std::vector<std::string>& given, const FixCpmOptions& o) {
+  checkKeywordsOfSelectedModels(given, o);
+  if (o.stressModel == "ss" && !(o.ssEpsMin < o.epsMax))
+    fail("ss_eps_min (" + numberText(o.ssEpsMin) + ") must be below eps_max (" + numberText(o.epsMax) + ")");
+  return o;
+}
+
+}  // namespace
+
 FixCpmOptions parseFixCpmOptions(const Args& args) {
   FixCpmOptions o;
   std::vector<std::string> given;
@@ -290,23 +319,30 @@ FixCpmOptions parseFixCpmOptions(const Args& args) {
     const auto it = handlers().find(keyword);
     if (it == handlers().end())
       fail("unknown keyword '" + keyword + "' (valid: " + joined(fixCpmKeywords()) + ")");
-    // 'wall' sets one face, or all: later ones refine earlier ones
-    if (keyword != "wall" && std::find(given.begin(), given.end(), keyword) != given.end())
+    // 'wall' sets one face, or all: later ones refine earlier ones; each 'surface' adds one
+    if (keyword != "wall" && keyword != "surface" && std::find(given.begin(), given.end(), keyword) != given.end())
       fail("keyword '" + keyword + "' is given twice: keep one");
     given.push_back(keyword);
     ArgReader reader(args, pos, keyword);
     it->second(reader, o);
   }
-  if (std::find(given.begin(), given.end(), "cells") == given.end())
-    fail("missing required keyword 'cells nx ny nz'");
+  const auto has = [&](const char* k) { return std::find(given.begin(), given.end(), k) != given.end(); };
+  if (has("cells") && has("mesh"))
+    fail("keywords 'cells' and 'mesh' both give the cells: keep one (cells nx ny nz for a uniform grid, mesh DIR for an "
+         "OpenFOAM mesh)");
+  if (!has("cells") && !has("mesh"))
+    fail("missing required keyword 'cells nx ny nz' (or 'mesh DIR', an OpenFOAM polyMesh folder)");
+  if (has("surface") && !has("mesh"))
+    fail("keyword 'surface' gives the walls of a general mesh ('mesh DIR'); on the uniform grid the walls are its "
+         "bounds (keyword 'wall')");
+  if (has("mesh") && has("bounds"))
+    fail("keyword 'bounds' sets the uniform grid's box; with 'mesh' the cells are the mesh's: remove it");
+  if (has("mesh")) return checkedRest(given, o);
   const double cells = double(o.cells[0]) * double(o.cells[1]) * double(o.cells[2]);
   if (cells > double(INT_MAX))
     fail("keyword 'cells': " + numberText(cells) + " cells is more than a grid can index (" + std::to_string(INT_MAX) +
          ")");
-  checkKeywordsOfSelectedModels(given, o);
-  if (o.stressModel == "ss" && !(o.ssEpsMin < o.epsMax))
-    fail("ss_eps_min (" + numberText(o.ssEpsMin) + ") must be below eps_max (" + numberText(o.epsMax) + ")");
-  return o;
+  return checkedRest(given, o);
 }
 
 }  // namespace cfdcpm

@@ -27,9 +27,20 @@ struct WallOptions {
 // Walls in the order xlo, xhi, ylo, yhi, zlo, zhi.
 enum WallFace { XLO = 0, XHI, YLO, YHI, ZLO, ZHI, NUM_WALL_FACES };
 
+// A wall of any shape on a general mesh (keyword `surface`): one of
+// LIGGGHTS' primitive walls, with its values as fix wall/gran takes them.
+struct SurfaceOption {
+  std::string type;             // xplane .. zplane, xcylinder .. zcylinder
+  std::vector<double> values;   // plane: its coordinate; cylinder: radius and the centre's two coordinates
+};
+
 struct FixCpmOptions {
   // Grid (docs/model.md section 4): nx ny nz cells over explicit bounds or the box.
   std::array<int, 3> cells{{0, 0, 0}};
+  // ... or any OpenFOAM mesh (issue 29; docs/fix_cpm.md "Any mesh"): the
+  // polyMesh folder, and the walls as surfaces.
+  std::string meshPath;
+  std::vector<SurfaceOption> surfaces;
   bool boundsFromBox = true;
   std::array<double, 6> bounds{{0, 0, 0, 0, 0, 0}};   // xlo xhi ylo yhi zlo zhi
 

@@ -13,12 +13,22 @@
       the column (times S) stays below the bound for every row with
       STEP_from <= step <= STEP_to (e.g. a mean displacement divided by its
       time window: --column dmean --scale 2 for 0.5 s).
+  check_cpm_run.py cylinder LOG --radius R --particle-radius r --eps-max E [--margin 0.03]
+                   [--packing-lo 0.55] [--settled-speed 2e-3]
+      a bed settling in a closed cylinder (tests/inputs/in.cylinder_settle):
+      the atom count never changes; at every row the largest distance from
+      the axis (column rmax) is at most R - r and the lowest centre (zmin)
+      at least r (the walls hold); max cell packing (cpm[1]) at most E +
+      margin after the start; at the last row the mean speed (vmean) is
+      below the settled speed and the packing from the bed's height,
+      N pi/6 d^3 / (pi R^2 2 zmean), lies in [packing-lo, E + margin].
 STEP, and {settled} in CELLS.vtk, may be "settled": the step of the log line
 "bed settled at step N" that tests/inputs/in.pour prints (its absence, or a
 "NOT settled" line, fails the check).
 Only the standard library is used.
 """
 import argparse
+import math
 import os
 import re
 import sys
@@ -148,6 +158,41 @@ def rest(args):
     print("check_cpm_run.py: OK")
 
 
+def cylinder(args):
+    rows = thermo_rows(args.log)
+    ok = True
+    atoms = column(rows, "Atoms")
+    if any(a != atoms[0] for a in atoms):
+        print(f"check_cpm_run.py: FAILED: atom count changed from {atoms[0]:.0f} (min {min(atoms):.0f})")
+        ok = False
+    rmax, zmin = max(column(rows, "rmax")), min(column(rows, "zmin"))
+    print(f"largest distance from the axis {rmax:.6g} m (wall: {args.radius - args.particle_radius:.6g}); "
+          f"lowest centre {zmin:.6g} m (floor: {args.particle_radius:.6g})")
+    if rmax > args.radius - args.particle_radius + 1e-9 or zmin < args.particle_radius - 1e-9:
+        print("check_cpm_run.py: FAILED: a particle crossed a wall")
+        ok = False
+    packing = max(column(rows[1:], "cpm[1]"))
+    print(f"max cell packing after the start {packing:.4f} (limit {args.eps_max + args.margin:.4f})")
+    if packing > args.eps_max + args.margin:
+        print("check_cpm_run.py: FAILED: over-packed")
+        ok = False
+    last = rows[-1]
+    volume = last["Atoms"] * math.pi / 6.0 * (2.0 * args.particle_radius) ** 3
+    from_height = volume / (math.pi * args.radius ** 2 * 2.0 * last["zmean"])
+    print(f"last row (step {last['Step']:.0f}): mean speed {last['vmean']:.3e} m/s (settled below "
+          f"{args.settled_speed:g}); packing from the bed's height {from_height:.4f} (required "
+          f"[{args.packing_lo}, {args.eps_max + args.margin:.4f}])")
+    if last["vmean"] >= args.settled_speed:
+        print("check_cpm_run.py: FAILED: the bed has not settled")
+        ok = False
+    if not args.packing_lo <= from_height <= args.eps_max + args.margin:
+        print("check_cpm_run.py: FAILED: the settled bed's packing is out of range")
+        ok = False
+    if not ok:
+        sys.exit(1)
+    print("check_cpm_run.py: OK")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="mode", required=True)
@@ -173,8 +218,16 @@ def main():
     r.add_argument("--to", dest="last_step", type=step_value, default=float("inf"), help="a step, or 'settled'")
     r.add_argument("--scale", type=float, default=1.0)
     r.add_argument("--below", type=float, default=1e-3)
+    c = sub.add_parser("cylinder")
+    c.add_argument("log")
+    c.add_argument("--radius", type=float, required=True)
+    c.add_argument("--particle-radius", type=float, required=True)
+    c.add_argument("--eps-max", type=float, default=0.64)
+    c.add_argument("--margin", type=float, default=0.03)
+    c.add_argument("--packing-lo", type=float, default=0.55)
+    c.add_argument("--settled-speed", type=float, default=2e-3)
     args = p.parse_args()
-    {"freefall": freefall, "pour": pour, "rest": rest}[args.mode](args)
+    {"freefall": freefall, "pour": pour, "rest": rest, "cylinder": cylinder}[args.mode](args)
 
 
 if __name__ == "__main__":

@@ -253,6 +253,7 @@ TEST(FixCpmDocPage, KeywordsAndDefaultsAreTheParsers) {
   };
   for (const DocRow& r : rows) {
     if (r.keyword == "restitution_eff" || r.keyword == "vtk") continue;   // "from friction_law", "off (0)"
+    if (r.keyword == "mesh" || r.keyword == "surface") continue;           // no default: in place of 'cells' 
     const std::string base = "cells 2 2 2" + context(r.keyword);
     const std::string given = base + " " + r.keyword + " " + r.defaultText;
     FixCpmOptions withDefault, without;
@@ -295,4 +296,29 @@ TEST(FixCpmOptions, TheIntraCellKeywordsRefuseBadValues) {
       EXPECT_NE(msg.find(c[1]), std::string::npos) << "input: '" << c[0] << "'\n got: '" << msg << "'\n want: '" << c[1] << "'";
     }
   }
+}
+
+// Keyword 'mesh' (issue 29): the polyMesh folder in place of 'cells', the
+// walls by 'surface' in LIGGGHTS' primitive terms, and what does not go with it.
+TEST(FixCpmOptions, MeshAndSurfacesInPlaceOfCells) {
+  const FixCpmOptions o = parseFixCpmOptions(
+      words("mesh CFD/constant/polyMesh surface primitive zcylinder 0.01 0 0 surface primitive zplane 0 stress hc"));
+  EXPECT_EQ(o.meshPath, "CFD/constant/polyMesh");
+  ASSERT_EQ(o.surfaces.size(), 2u);
+  EXPECT_EQ(o.surfaces[0].type, "zcylinder");
+  EXPECT_EQ(o.surfaces[0].values, (std::vector<double>{0.01, 0.0, 0.0}));
+  EXPECT_EQ(o.surfaces[1].type, "zplane");
+  EXPECT_EQ(o.surfaces[1].values, (std::vector<double>{0.0}));
+  EXPECT_EQ(o.stressModel, "hc");
+  EXPECT_NE(errorOf("mesh M cells 2 2 2").find("'cells' and 'mesh' both give the cells"), std::string::npos);
+  EXPECT_NE(errorOf("stress hc").find("missing required keyword 'cells nx ny nz' (or 'mesh DIR'"), std::string::npos);
+  EXPECT_NE(errorOf("cells 2 2 2 surface primitive zplane 0").find("keyword 'surface' gives the walls of a general mesh"),
+            std::string::npos);
+  EXPECT_NE(errorOf("mesh M bounds 0 1 0 1 0 1").find("keyword 'bounds' sets the uniform grid's box"), std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface primitive zcylinder -1 0 0").find("keyword 'surface': the cylinder's radius = -1"),
+            std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface primitive zplane").find("keyword 'surface' is missing its value (the plane's coordinate)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface stl x.stl").find("unknown kind of surface 'stl' (valid: primitive)"), std::string::npos);
+  EXPECT_NE(errorOf("mesh").find("keyword 'mesh' is missing its value"), std::string::npos);
 }

@@ -18,6 +18,7 @@
 // 9, 7a), ViscousLimit::Stick and the section 7d closures.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -58,6 +59,8 @@ class PolyStepper {
   // The packing of section 6: mapped volume over W_c (valid after finalise()).
   const std::vector<double>& packing() const { return packing_; }
   const std::vector<double>& stencilVolumes() const { return stencilVolume_; }
+  // The largest particle speed of the last beginStep's drift [m/s]
+  double largestDriftSpeed() const { return std::sqrt(largestDriftSpeedSquared_); }
   // Particles in no cell at the last accumulate(), and the first of them.
   std::size_t particlesOutside() const { return outside_; }
   std::size_t firstOutside() const { return firstOutside_; }
@@ -81,6 +84,7 @@ class PolyStepper {
   std::vector<double> halfStepVelocity_;
   std::size_t outside_ = 0, firstOutside_ = 0;
   std::size_t viscousCapped_ = 0;
+  double largestDriftSpeedSquared_ = 0.0;
 };
 
 }  // namespace cpm
