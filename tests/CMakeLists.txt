@@ -298,6 +298,13 @@ if(TARGET cpmCouplingCheck)
   add_test(NAME liggghts_fix_cpm_cylinder_mesh_settle
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cylinder-cpm.sh ${LIGGGHTS_EXE} ${TEST_WORK}/cylinder_mesh_settle)
   set_tests_properties(liggghts_fix_cpm_cylinder_mesh_settle PROPERTIES LABELS integration TIMEOUT 300)
+  # the general path on the uniform grid's own cells (read as an OpenFOAM
+  # mesh) is the fast path to round-off: 200 steps of a dense agitated bed,
+  # every thermo row (max packing, mean Theta, limited corrections, wall
+  # impacts, centre of mass, mean speed) to 1e-8 (1e-10 measured)
+  add_test(NAME liggghts_fix_cpm_mesh_equals_grid
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mesh-equals-grid.sh ${LIGGGHTS_EXE} ${TEST_WORK}/mesh_equals_grid)
+  set_tests_properties(liggghts_fix_cpm_mesh_equals_grid PROPERTIES LABELS integration TIMEOUT 120)
   # bad input on a mesh: each stops with its message, in the piped log too
   function(cpm_mesh_error_test name np expected)
     string(JOIN " " _vars ${ARGN})

@@ -13,6 +13,8 @@
       the time average of a thermo column over steps >= STEP agrees to R
       (relative), or within K standard errors of the difference (from block
       means), for statistics that only agree within sampling noise.
+      With --each-row: every row's value agrees to R relative to the
+      column's largest magnitude (two paths that must agree to round-off).
 Only the standard library is used.
 """
 import argparse
@@ -80,6 +82,18 @@ def block_standard_error(values, blocks=5):
     return (sum((x - m) ** 2 for x in means) / (blocks - 1) / blocks) ** 0.5
 
 
+def compare_thermo_rows(a, b, column, first_step, rtol):
+    va, vb = thermo_column(a, column, first_step), thermo_column(b, column, first_step)
+    if len(va) != len(vb):
+        sys.exit(f"compare_runs.py: FAILED: {len(va)} rows of {column} vs {len(vb)}")
+    scale = max(max(abs(v) for v in va), max(abs(v) for v in vb), 1e-300)
+    worst = max(abs(x - y) for x, y in zip(va, vb)) / scale
+    print(f"{column}: {len(va)} rows, largest difference {worst:.3e} of the column's largest magnitude {scale:.6g}")
+    if worst > rtol:
+        sys.exit(f"compare_runs.py: FAILED: {worst:.3e} > {rtol:g}")
+    print("compare_runs.py: OK")
+
+
 def compare_thermo(a, b, column, first_step, rtol, sigmas):
     va, vb = thermo_column(a, column, first_step), thermo_column(b, column, first_step)
     ma, mb = sum(va) / len(va), sum(vb) / len(vb)
@@ -106,6 +120,7 @@ def main():
     p.add_argument("--rtol", type=float, default=1e-10)
     p.add_argument("--column")
     p.add_argument("--from", dest="first_step", type=float, default=0)
+    p.add_argument("--each-row", action="store_true", help="thermo: every row agrees to rtol")
     p.add_argument("--sigmas", type=float, default=0,
                    help="thermo: also pass when the means differ by at most this many standard errors")
     args = p.parse_args()
@@ -116,7 +131,10 @@ def main():
     else:
         if not args.column:
             p.error("thermo needs --column")
-        compare_thermo(args.a, args.b, args.column, args.first_step, args.rtol, args.sigmas)
+        if args.each_row:
+            compare_thermo_rows(args.a, args.b, args.column, args.first_step, args.rtol)
+        else:
+            compare_thermo(args.a, args.b, args.column, args.first_step, args.rtol, args.sigmas)
 
 
 if __name__ == "__main__":
