@@ -379,7 +379,7 @@ if(TARGET cpmFoam)
   coupled_error_test(bad_particle_mode "mode=sph" "particleMode sph is not valid: use cpm or dem")
   coupled_error_test(missing_script "script=../DEM/in.missing" "in.missing\\\" not found")
   coupled_error_test(non_uniform_mesh "edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/"
-    "fix cpm (particleMode cpm) needs a uniform Cartesian mesh, and the mesh has")
+    "fix cpm on its uniform grid (fix cpm cells NX NY NZ) needs a uniform Cartesian mesh, and the mesh has")
   # (issue 29) DEM mode on a graded mesh takes the general path, where trilinear has no meaning
   coupled_error_test(trilinear_general_mesh "mode=dem edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/"
     "voidFractionModel trilinear does not run on this mesh, which is not a uniform Cartesian grid: use centre or divided")
@@ -404,6 +404,14 @@ if(TARGET cpmFoam)
   coupled_test(coupled_fluidized_cylinder_stl_dem 1 packedBedCylinder
     "inletVelocity=1.0 script=../DEM/in.liggghts_stl stl=walls:../DEM/walls.stl endTime=0.6 edit=CFD/system/controlDict:s/^deltaT\\\\x20.*/deltaT\\\\x200.0002\;/"
     "grep -q 'particles 3280 (lost 0, outside the mesh 0)' log.cpmFoam && grep -q 'so the coupling takes the general path' log.cpmFoam \
+     && ${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0063614 --area 3.0615e-4 --from 0.1 --rtol 0.04 --sigmas 2.5 \
+     && ${CHECK_COUPLED} continuity log.cpmFoam")
+  # ... and the same beads in CPM mode, fix cpm on the O-grid itself (its keyword 'mesh', walls as
+  # primitives; issue 29), one CPM step per fluid step of 2e-4 s: none leaves, and the pressure drop
+  # is the bed's weight within the same 4% (+2.2% measured; DEM +0.4%)
+  coupled_test(coupled_fluidized_cylinder_cpm 1 packedBedCylinder
+    "inletVelocity=1.0 script=../DEM/in.liggghts_cpm mode=cpm endTime=0.6 edit=CFD/system/controlDict:s/^deltaT\\\\x20.*/deltaT\\\\x200.0002\;/"
+    "grep -q 'particles 3280 (lost 0, outside the mesh 0)' log.cpmFoam && grep -q 'fix cpm runs on the mesh itself' log.cpmFoam \
      && ${CHECK_COUPLED} weight postProcessing/pressureDrop.dat --mass 0.0063614 --area 3.0615e-4 --from 0.1 --rtol 0.04 --sigmas 2.5 \
      && ${CHECK_COUPLED} continuity log.cpmFoam")
   # ... and with ErgunTestMPI's kind of wall, a zcylinder primitive of the arcs' radius (the

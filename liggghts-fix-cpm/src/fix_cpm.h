@@ -59,6 +59,9 @@ class FixCPM : public Fix {
   // Grid bounds in use (the box, or the 'bounds' keyword), for the CFD
   // coupling's check that the CPM grid is the CFD mesh.
   const double *gridLo() const { return gridLo_; }
+  // keyword 'mesh': the number of the mesh's cells (-1 on the uniform grid),
+  // for the CFD coupling's check that fix cpm's mesh is the CFD mesh
+  long meshCells() const;
   const double *gridHi() const { return gridHi_; }
   // The smallest cell extent of the grid [m] (the checks' and the sort bin's length)
   double smallestCellSize() const

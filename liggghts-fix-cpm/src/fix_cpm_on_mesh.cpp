@@ -31,6 +31,8 @@ void FixCPM::readMesh()
   meshCellSize_ = mesh_->smallestCellSize();
 }
 
+long FixCPM::meshCells() const { return mesh_ ? long(mesh_->numCells()) : -1; }
+
 // What the general path does not have yet, and the walls the mesh needs.
 void FixCPM::checkMeshRun()
 {
@@ -38,9 +40,6 @@ void FixCPM::checkMeshRun()
     error->all(FLERR, ("fix cpm: keyword 'mesh' runs on 1 rank so far (this run has " + std::to_string(comm->nprocs) +
                        "): a rank's part of a general mesh has no halo yet (issue 29); use 'cells nx ny nz' in parallel")
                           .c_str());
-  if (options_.coupled)
-    error->all(FLERR, "fix cpm: keyword 'mesh' with 'gas coupled' is not there yet (issue 29): the coupling maps the "
-                      "gas to the particles on the uniform grid; use 'gas none' (a dry run) or 'cells nx ny nz'");
   if (options_.vtkEvery > 0)
     error->all(FLERR, "fix cpm: keyword 'vtk' writes the uniform grid's cells; with 'mesh' there are no cell files "
                       "yet: remove 'vtk'");

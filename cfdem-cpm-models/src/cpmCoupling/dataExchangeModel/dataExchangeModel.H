@@ -107,6 +107,11 @@ public:
     //- The grid of the script's fix cpm (false: the script has none, DEM)
     virtual bool cpmGrid(std::array<int, 3>& cells, std::array<double, 3>& lo, std::array<double, 3>& hi) const = 0;
 
+    //- fix cpm on an OpenFOAM mesh (its keyword 'mesh', issue 29): the
+    //  number of cells of that mesh; -1 when fix cpm is on a uniform grid
+    //  (cpmGrid) or there is none
+    virtual long cpmMeshCells() const { return -1; }
+
     //- This rank's particle sub-domain (false: unknown; the coupling then
     //  works on the whole grid on every rank)
     virtual bool subDomain(cpm::SubDomain&) const { return false; }

@@ -183,21 +183,24 @@ Foam::cpmParticleCloud::cpmParticleCloud
 void Foam::cpmParticleCloud::chooseMesh()
 {
     std::string why = "meshPath general asks for the general path";
-    if (!generalPath_ && cpmMeshGrid::uniformGrid(mesh_, &why))
+    const bool cpmOnMesh = exchange_->cpmMeshCells() >= 0;   // fix cpm ... mesh DIR: its own cells
+    if (cpmOnMesh) why = "fix cpm runs on the mesh itself (its keyword 'mesh')";
+    if (!generalPath_ && !cpmOnMesh && cpmMeshGrid::uniformGrid(mesh_, &why))
     {
         grid_.reset(new cpmMeshGrid(mesh_));
         halo_.reset(new cpmGridHalo(grid_()));   // before the model: its window grid is the model's
         voidFraction_ = voidFractionModel::New(settings_, halo_->windowGrid());
         return;
     }
-    const char* const needs = cpmMode() ? "fix cpm (particleMode cpm)"
+    const char* const needs = cpmMode() && !cpmOnMesh ? "fix cpm on its uniform grid (fix cpm cells NX NY NZ)"
         : reachableWallFraction_ ? "solidsFractionAtWalls reachable"
         : facePressureGradient_ ? "pressureGradientAtParticles face" : nullptr;
     if (needs)
     {
         FatalErrorInFunction
             << needs << " needs a uniform Cartesian mesh, and " << why.c_str() << ". particleMode dem with"
-            << " solidsFractionAtWalls fold and pressureGradientAtParticles cell runs on any mesh"
+            << " solidsFractionAtWalls fold and pressureGradientAtParticles cell runs on any mesh, and so does"
+            << " fix cpm with 'mesh ../CFD/constant/polyMesh' and its walls as 'surface primitive ...'"
             << " (docs/cpmFoam.md, \"Any mesh\")" << exit(FatalError);
     }
     poly_.reset(new cpmPolyCoupling(mesh_, settings_.lookupOrDefault<word>("voidFractionModel", "trilinear")));
@@ -205,9 +208,21 @@ void Foam::cpmParticleCloud::chooseMesh()
 }
 
 
-// fix cpm and the gas must map eps_s on the same grid.
+// fix cpm and the gas must map eps_s on the same grid (or mesh).
 void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
 {
+    const long meshCells = exchange_->cpmMeshCells();
+    if (meshCells >= 0)
+    {
+        const label cfdCells = returnReduce(mesh_.nCells(), sumOp<label>());
+        if (meshCells != long(cfdCells))
+        {
+            FatalErrorInFunction
+                << "fix cpm's mesh has " << meshCells << " cells, the CFD mesh " << cfdCells << ": give fix cpm"
+                << " the CFD case's own mesh (mesh ../CFD/constant/polyMesh)" << exit(FatalError);
+        }
+        return;
+    }
     std::array<int, 3> cells;
     std::array<double, 3> lo, hi;
     if (!exchange_->cpmGrid(cells, lo, hi)) return;   // DEM script: no fix cpm

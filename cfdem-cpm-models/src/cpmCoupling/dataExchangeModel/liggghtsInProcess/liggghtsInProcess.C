@@ -553,6 +553,12 @@ public:
         return true;
     }
 
+    long cpmMeshCells() const override
+    {
+        const LAMMPS_NS::FixCPM* fix = cpmFix();
+        return fix ? fix->meshCells() : -1;
+    }
+
     std::vector<particleWall> particleWalls() const override
     {
         std::vector<particleWall> walls;
