@@ -117,27 +117,33 @@ def print_dry(out):
     print(f"largest / smallest ns per particle-step: {max(totals) / min(totals):.2f} (goal: at most 1.20)")
 
 
-def print_mesh_paths(out, window):
-    """speed.sh --mesh-paths: DEM with divided on the uniform fast path and on the general path."""
-    logs = {k: os.path.join(out, k, "CFD", "log.cpmFoam") for k in ("dem-uniform", "dem-general")}
+def print_mesh_paths(out, window, mode="dem"):
+    """speed.sh --mesh-paths (--cpm-mesh-paths): DEM with divided (CPM, fix cpm on its grid or on the mesh)
+    on the uniform fast path and on the general path."""
+    logs = {k: os.path.join(out, k, "CFD", "log.cpmFoam") for k in (mode + "-uniform", mode + "-general")}
     if not all(os.path.exists(log) for log in logs.values()):
         return
-    print(f"\nDEM on Table 3's mesh with divided, the two mesh paths (issue 29), over {window[0]:g}-{window[1]:g} s:")
-    print(f"{'path':<22} {'wall s/sim s':>13} {'coupling s/sim s':>17} {'coupling ns/particle-step':>26}")
+    what = "DEM on Table 3's mesh with divided" if mode == "dem" else \
+        "CPM on Table 3's mesh (fix cpm cells 3 15 45, or mesh with its six planes)"
+    print(f"\n{what}, the two mesh paths (issue 29), over {window[0]:g}-{window[1]:g} s:")
+    print(f"{'path':<22} {'wall s/sim s':>13} {'coupling s/sim s':>17} {'coupling ns/particle-step':>26}"
+          f" {'particle step s/sim s':>22}")
     cost = {}
     for k, log in logs.items():
         wall, _ = readers.wall_per_simulated_second(log, *window)
         table = split_at(log)
         a, b = table.get(round(window[0], 6)), table.get(round(window[1], 6))
-        coupling = ns = float("nan")
+        coupling = ns = particle = float("nan")
         if a and b:   # gas to particles + particles to gas, from the cumulative split
-            seconds = lambda row: sum(sec for name, sec, depth in row[2] if depth == 0 and name in PARTS[1:3])
-            coupling = (seconds(b) - seconds(a)) / (window[1] - window[0])
-            ns = (seconds(b) - seconds(a)) / ((b[0] - a[0]) * b[1]) * 1e9
-        cost[k] = (wall, coupling)
-        print(f"{k:<22} {wall:>13.1f} {coupling:>17.2f} {ns:>26.1f}")
-    (wu, cu), (wg, cg) = cost["dem-uniform"], cost["dem-general"]
-    print(f"general / fast path: wall {wg / wu:.2f}x, coupling {cg / cu:.2f}x (goal: at most 1.5x)")
+            seconds = lambda row, parts: sum(sec for name, sec, depth in row[2] if depth == 0 and name in parts)
+            coupling = (seconds(b, PARTS[1:3]) - seconds(a, PARTS[1:3])) / (window[1] - window[0])
+            ns = (seconds(b, PARTS[1:3]) - seconds(a, PARTS[1:3])) / ((b[0] - a[0]) * b[1]) * 1e9
+            particle = (seconds(b, PARTS[:1]) - seconds(a, PARTS[:1])) / (window[1] - window[0])
+        cost[k] = (wall, coupling, particle)
+        print(f"{k:<22} {wall:>13.1f} {coupling:>17.2f} {ns:>26.1f} {particle:>22.2f}")
+    (wu, cu, pu), (wg, cg, pg) = cost[mode + "-uniform"], cost[mode + "-general"]
+    print(f"general / fast path: wall {wg / wu:.2f}x, coupling {cg / cu:.2f}x, particle step {pg / pu:.2f}x"
+          f" (goal: at most 1.5x)")
 
 
 def rss(path):
@@ -178,6 +184,7 @@ def main():
               f"{rss(os.path.join(a.out, 'cpm-with.rss')):>15.0f}   (fix cpm ... {keywords})")
         print(f"  its cost over the default CPM: wall {wall / rows['cpm'][0]:.3f}x, CPU {cpu / rows['cpm'][1]:.3f}x")
     print_mesh_paths(a.out, a.dem)
+    print_mesh_paths(a.out, a.cpm, "cpm")
     if all(k in rows for k in logs):
         cw, cc = rows["cpm"][0], rows["cpm"][1]
         print(f"\nratios (wall): MPPICFoam / CPM {rows['mppic'][0] / cw:.1f}x, DEM / CPM {rows['dem'][0] / cw:.1f}x;"

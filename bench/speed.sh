@@ -4,6 +4,7 @@
 # timed over a window after start-up; prints one table (bench/speed.py).
 #   bench/speed.sh [--mppic T0 T1] [--dem T0 T1] [--cpm T0 T1] [--core N] [--keep]
 #                  [--runs "mppic dem cpm"] [--dry "15 150 600" | --no-dry] [--cpm-with "KEYWORDS"] [--mesh-paths]
+#                  [--cpm-mesh-paths]
 # Defaults: MPPICFoam 0.3-0.5 s, DEM 0.1-0.3 s, CPM 0.3-0.5 s (each run ends
 # at its window's end). Then the dry fix cpm bed (bench/speed/in.dry-bed, no
 # gas) with Table 3's cells and particles per cell, ny = 15, 150 and 600
@@ -15,7 +16,11 @@
 # DEM run with CFDEM's divided void fraction on the uniform fast path and on
 # the general path of any mesh (meshPath general, docs/cpmFoam.md "Any
 # mesh"), on Table 3's mesh, one after the other, and the general path's cost
-# over the fast one's (issue 29).
+# over the fast one's (issue 29). --cpm-mesh-paths (runs cpm-uniform and
+# cpm-general) does the same for CPM: fix cpm on its uniform grid (cells 3 15
+# 45) and on the CFD mesh itself (mesh ../CFD/constant/polyMesh with the
+# box's six planes as surfaces, the general path of cpm-core and the
+# coupling), both without the cell files (the general path has none).
 # Runs go to out/bench-speed/ (the previous one is removed unless --keep).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -33,7 +38,8 @@ while [ $# -gt 0 ]; do
     --no-dry) dry=""; shift ;;
     --cpm-with) cpm_with=$2; shift 2 ;;
     --mesh-paths) runs="$runs dem-uniform dem-general"; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    --cpm-mesh-paths) runs="$runs cpm-uniform cpm-general"; shift ;;
+    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
     *) echo "speed.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -78,7 +84,18 @@ for r in $runs; do
          sed -i "s|^voidFractionModel .*|voidFractionModel   divided;$extra|" "$props"
          grep -q "^voidFractionModel   divided;" "$props" || { echo "speed.sh: no voidFractionModel line in $props" >&2; exit 1; }
          run "$r" "$out/$r-case" cpmfoam dem --end "${dem[1]}" ;;
-    *) echo "speed.sh: --runs: unknown run '$r' (mppic, dem, cpm, dem-uniform, dem-general)" >&2; exit 2 ;;
+    cpm-uniform|cpm-general)   # the CPM case without cell files, fix cpm on its grid or on the mesh
+         rm -rf "$out/$r-case"; cp -r "$root/cases/goldschmidt" "$out/$r-case"
+         script="$out/$r-case/DEM/in.liggghts_cpm"
+         sed -i "s| vtk 2500 post/cpm_cells\$||" "$script"
+         if [ "$r" = cpm-general ]; then
+           planes='surface primitive xplane 0 surface primitive xplane ${xhi} surface primitive yplane 0'
+           planes="$planes"' surface primitive yplane ${yhi} surface primitive zplane 0 surface primitive zplane ${zhi}'
+           sed -i "s|cpm cells 3 15 45 |cpm mesh ../CFD/constant/polyMesh $planes |" "$script"
+           grep -q "cpm mesh" "$script" || { echo "speed.sh: no fix cpm cells line in $script" >&2; exit 1; }
+         fi
+         run "$r" "$out/$r-case" cpmfoam cpm --end "${cpm[1]}" ;;
+    *) echo "speed.sh: --runs: unknown run '$r' (mppic, dem, cpm, dem-uniform, dem-general, cpm-uniform, cpm-general)" >&2; exit 2 ;;
   esac
 done
 for ny in $dry; do

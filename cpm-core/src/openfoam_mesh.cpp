@@ -2,6 +2,7 @@
 #include "cpm/openfoam_mesh.hpp"
 
 #include <cctype>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -82,6 +83,33 @@ class FoamTokens {
     expect("(", "the list's opening bracket");
     return n;
   }
+  bool binary() const { return format_ == "binary"; }
+  // A binary list's n values right after its opening bracket: labels of
+  // the header's arch width (label=32 or 64), scalars of 64 bits, in the
+  // byte order of this machine (LSB; an MSB file is refused in the header).
+  std::vector<std::int64_t> binaryLabels(long long n) {
+    std::vector<std::int64_t> out(static_cast<std::size_t>(n));
+    const std::size_t width = labelBits_ / 8;
+    need(n * width, "labels");
+    for (auto& v : out) {
+      if (width == 4) {
+        std::int32_t x;
+        std::memcpy(&x, text_.data() + pos_, 4);
+        v = x;
+      } else {
+        std::memcpy(&v, text_.data() + pos_, 8);
+      }
+      pos_ += width;
+    }
+    return out;
+  }
+  std::vector<double> binaryScalars(long long n) {
+    std::vector<double> out(static_cast<std::size_t>(n));
+    need(n * 8, "scalars");
+    std::memcpy(out.data(), text_.data() + pos_, out.size() * 8);
+    pos_ += out.size() * 8;
+    return out;
+  }
 
  private:
   void skipSpaceAndComments() {
@@ -98,6 +126,10 @@ class FoamTokens {
       }
     }
   }
+  void need(long long bytes, const char* what) const {
+    if (pos_ + static_cast<std::size_t>(bytes) > text_.size())
+      fail(std::string("ends inside its binary list of ") + what + ": cut short");
+  }
   void readHeader() {
     if (next() != "FoamFile") fail("has no FoamFile header");
     expect("{", "the header's opening brace");
@@ -110,23 +142,39 @@ class FoamTokens {
       }
       if (key == "format") format_ = value;
       if (key == "class") class_ = value;
+      if (key == "arch") arch_ = value;
     }
-    if (format_ != "ascii")
-      fail("is in format '" + format_ + "'; fix cpm reads ASCII meshes: convert it with foamFormatConvert -ascii "
-           "(or writeFormat ascii before blockMesh)");
+    if (format_ != "ascii" && format_ != "binary") fail("is in format '" + format_ + "' (OpenFOAM writes ascii or binary)");
+    if (binary()) {
+      if (arch_.find("MSB") != std::string::npos) fail("is binary with the byte order MSB, not this machine's");
+      if (arch_.find("label=64") != std::string::npos) labelBits_ = 64;
+      if (arch_.find("scalar=32") != std::string::npos)
+        fail("is binary with 32-bit scalars (a single-precision OpenFOAM); convert it with foamFormatConvert -ascii");
+    }
   }
 
-  std::string path_, text_, format_, class_;
+  std::string path_, text_, format_, class_, arch_;
+  int labelBits_ = 32;
   std::size_t pos_ = 0;
 };
 
-std::vector<std::int64_t> readLabels(const std::string& directory, const std::string& name) {
-  FoamTokens in(directory, name);
-  const long long n = in.listStart("labels");
-  std::vector<std::int64_t> labels(static_cast<std::size_t>(n));
-  for (auto& l : labels) l = in.integer("a label");
+// A labelList (ascii or binary) after the tokens so far.
+std::vector<std::int64_t> readLabelList(FoamTokens& in, const char* what) {
+  const long long n = in.listStart(what);
+  std::vector<std::int64_t> labels;
+  if (in.binary()) {
+    labels = in.binaryLabels(n);
+  } else {
+    labels.resize(static_cast<std::size_t>(n));
+    for (auto& l : labels) l = in.integer("a label");
+  }
   in.expect(")", "the list's closing bracket");
   return labels;
+}
+
+std::vector<std::int64_t> readLabels(const std::string& directory, const std::string& name) {
+  FoamTokens in(directory, name);
+  return readLabelList(in, "labels");
 }
 
 }  // namespace
@@ -136,11 +184,15 @@ PolyMeshData readOpenFoamPolyMesh(const std::string& directory) {
   {
     FoamTokens in(directory, "points");
     const long long n = in.listStart("points");
-    m.points.reserve(3 * static_cast<std::size_t>(n));
-    for (long long i = 0; i < n; ++i) {
-      in.expect("(", "a point's opening bracket");
-      for (int a = 0; a < 3; ++a) m.points.push_back(in.real("a coordinate"));
-      in.expect(")", "a point's closing bracket");
+    if (in.binary()) {
+      m.points = in.binaryScalars(3 * n);
+    } else {
+      m.points.reserve(3 * static_cast<std::size_t>(n));
+      for (long long i = 0; i < n; ++i) {
+        in.expect("(", "a point's opening bracket");
+        for (int a = 0; a < 3; ++a) m.points.push_back(in.real("a coordinate"));
+        in.expect(")", "a point's closing bracket");
+      }
     }
     in.expect(")", "the list's closing bracket");
   }
@@ -148,18 +200,14 @@ PolyMeshData readOpenFoamPolyMesh(const std::string& directory) {
     FoamTokens in(directory, "faces");
     m.faceStart.push_back(0);
     if (in.className() == "faceCompactList") {   // offsets, then the points of all faces
-      const long long n = in.listStart("face offsets");
-      std::vector<std::int64_t> offsets(static_cast<std::size_t>(n));
-      for (auto& o : offsets) o = in.integer("a face offset");
-      in.expect(")", "the list's closing bracket");
-      const long long total = in.listStart("face points");
-      m.facePoints.resize(static_cast<std::size_t>(total));
-      for (auto& p : m.facePoints) p = in.integer("a point label");
-      in.expect(")", "the list's closing bracket");
+      const std::vector<std::int64_t> offsets = readLabelList(in, "face offsets");
+      m.facePoints = readLabelList(in, "face points");
+      const auto total = static_cast<long long>(m.facePoints.size());
       if (offsets.empty() || offsets.front() != 0 || offsets.back() != total)
         in.fail("has face offsets that do not run from 0 to the " + std::to_string(total) + " face points");
       m.faceStart.assign(offsets.begin(), offsets.end());
     } else {
+      if (in.binary()) in.fail("is a binary faceList; OpenFOAM writes binary faces as a faceCompactList");
       const long long n = in.listStart("faces");
       for (long long f = 0; f < n; ++f) {
         const long long size = in.integer("a face's number of points");

@@ -1,6 +1,6 @@
 // OpenFOAM's polyMesh files read into a PolyMeshData (openfoam_mesh.hpp;
 // issue 29): a mesh written in OpenFOAM's ASCII layout reads back as it was
-// (faceList and faceCompactList), and each kind of bad file is named.
+// (faceList, faceCompactList and binary), and each kind of bad file is named.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -38,6 +38,53 @@ void writeHeader(std::ofstream& out, const char* format, const char* cls, const 
 }
 
 // The mesh in OpenFOAM's ASCII layout, as blockMesh writes it.
+template <class T, class From>
+void writeRaw(std::ofstream& out, const std::vector<From>& values) {
+  for (From v : values) {
+    const T x = static_cast<T>(v);
+    out.write(reinterpret_cast<const char*>(&x), sizeof x);
+  }
+}
+
+// The mesh in OpenFOAM's binary layout (writeFormat binary): 32-bit labels,
+// faces as a faceCompactList, each list's values as raw bytes.
+fs::path writeBinaryMesh(const PolyMeshData& m, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cpm_openfoam_mesh_" + name) / "constant" / "polyMesh";
+  fs::create_directories(dir);
+  const auto header = [&](std::ofstream& out, const char* cls, const char* object) {
+    char buffer[1024];
+    std::snprintf(buffer, sizeof buffer,
+                  "FoamFile\n{\n    version 2.0;\n    format binary;\n    class %s;\n    arch \"LSB;label=32;scalar=64\";\n"
+                  "    object %s;\n}\n\n",
+                  cls, object);
+    out << buffer;
+  };
+  {
+    std::ofstream out(dir / "points", std::ios::binary);
+    header(out, "vectorField", "points");
+    out << m.points.size() / 3 << "\n(";
+    writeRaw<double>(out, m.points);
+    out << ")\n";
+  }
+  {
+    std::ofstream out(dir / "faces", std::ios::binary);
+    header(out, "faceCompactList", "faces");
+    out << m.faceStart.size() << "\n(";
+    writeRaw<std::int32_t>(out, m.faceStart);
+    out << ")\n\n" << m.facePoints.size() << "\n(";
+    writeRaw<std::int32_t>(out, m.facePoints);
+    out << ")\n";
+  }
+  for (const auto& [file, list] : {std::pair{"owner", &m.owner}, std::pair{"neighbour", &m.neighbour}}) {
+    std::ofstream out(dir / file, std::ios::binary);
+    header(out, "labelList", file);
+    out << list->size() << "\n(";
+    writeRaw<std::int32_t>(out, *list);
+    out << ")\n";
+  }
+  return dir;
+}
+
 fs::path writeMesh(const PolyMeshData& m, const std::string& name, bool compactFaces = false) {
   const fs::path dir = fs::temp_directory_path() / ("cpm_openfoam_mesh_" + name) / "constant" / "polyMesh";
   fs::create_directories(dir);
@@ -82,8 +129,9 @@ fs::path writeMesh(const PolyMeshData& m, const std::string& name, bool compactF
 
 TEST(OpenFoamMesh, ReadsBackWhatOpenFoamsLayoutHolds) {
   const PolyMeshData m = test::oGridCylinder(4, 3, 4, 0.03, 0.04);
-  for (bool compact : {false, true}) {
-    const PolyMeshData read = readOpenFoamPolyMesh(writeMesh(m, compact ? "compact" : "list", compact).string());
+  for (int kind = 0; kind < 3; ++kind) {   // faceList, faceCompactList, binary
+    const fs::path dir = kind == 2 ? writeBinaryMesh(m, "binary_ok") : writeMesh(m, kind ? "compact" : "list", kind == 1);
+    const PolyMeshData read = readOpenFoamPolyMesh(dir.string());
     EXPECT_EQ(read.points, m.points);
     EXPECT_EQ(read.faceStart, m.faceStart);
     EXPECT_EQ(read.facePoints, m.facePoints);
@@ -117,10 +165,18 @@ TEST(OpenFoamMesh, BadFilesAreNamed) {
   EXPECT_NE(errorOf("/nonexistent/constant/polyMesh").find("points does not exist"), std::string::npos);
   {
     const fs::path dir = writeMesh(m, "binary");
-    replaceInFile(dir / "faces", "format      ascii;", "format      binary;");
-    const std::string e = errorOf(dir);
-    EXPECT_NE(e.find("faces is in format 'binary'"), std::string::npos) << e;
-    EXPECT_NE(e.find("foamFormatConvert -ascii"), std::string::npos) << e;
+    replaceInFile(dir / "faces", "format      ascii;", "format      binary;");   // a faceList
+    EXPECT_NE(errorOf(dir).find("faces is a binary faceList"), std::string::npos) << errorOf(dir);
+  }
+  {
+    const fs::path dir = writeBinaryMesh(m, "msb");
+    replaceInFile(dir / "owner", "LSB;", "MSB;");
+    EXPECT_NE(errorOf(dir).find("owner is binary with the byte order MSB"), std::string::npos) << errorOf(dir);
+  }
+  {
+    const fs::path dir = writeBinaryMesh(m, "cut");
+    fs::resize_file(dir / "points", fs::file_size(dir / "points") - 40);
+    EXPECT_NE(errorOf(dir).find("points ends inside its binary list of scalars"), std::string::npos) << errorOf(dir);
   }
   {
     const fs::path dir = writeMesh(m, "compressed");
