@@ -382,7 +382,7 @@ if(TARGET cpmFoam)
     "fix cpm on its uniform grid (fix cpm cells NX NY NZ) needs a uniform Cartesian mesh, and the mesh has")
   # (issue 29) DEM mode on a graded mesh takes the general path, where trilinear has no meaning
   coupled_error_test(trilinear_general_mesh "mode=dem edit=CFD/system/blockMeshDict:s/1\\ 1\\ 1\\\\x29/1\\ 1\\ 3\\\\x29/"
-    "voidFractionModel trilinear does not run on this mesh, which is not a uniform Cartesian grid: use centre or divided")
+    "voidFractionModel trilinear does not run on the general path of any mesh, which this coupling takes: use centre or divided")
   coupled_error_test(dem_time_step "mode=dem edit=DEM/in.liggghts_dem:s/timestep\\ .*/timestep\\ 0.00003/"
     "is not a whole multiple of the LIGGGHTS time step")
 

@@ -23,6 +23,25 @@ bool faceHasPoint(const PolyMesh& mesh, std::int64_t f, std::int64_t point) {
 // a skewed or strongly curved block); within it they are clamped.
 constexpr double kLocalCoordinateSlack = 0.25;
 
+// The trilinear map of a hexahedron's 8 corners (bx + 2 by + 4 bz) at the
+// local coordinates xi: the point, and the Jacobian d x / d xi by columns.
+void trilinearMap(const std::array<Vec3, 8>& corner, const Vec3& xi, Vec3& at, Eigen::Matrix3d& jacobian) {
+  at = Vec3::Zero();
+  jacobian = Eigen::Matrix3d::Zero();
+  for (int o = 0; o < 8; ++o) {
+    double f[3], df[3];
+    for (int d = 0; d < 3; ++d) {
+      const bool hi = (o >> d) & 1;
+      f[d] = hi ? xi[d] : 1.0 - xi[d];
+      df[d] = hi ? 1.0 : -1.0;
+    }
+    at += f[0] * f[1] * f[2] * corner[o];
+    jacobian.col(0) += df[0] * f[1] * f[2] * corner[o];
+    jacobian.col(1) += f[0] * df[1] * f[2] * corner[o];
+    jacobian.col(2) += f[0] * f[1] * df[2] * corner[o];
+  }
+}
+
 }  // namespace
 
 PolyStencilMesh::PolyStencilMesh(const PolyMesh& mesh) : mesh_(mesh) {
@@ -390,20 +409,9 @@ bool PolyStencilMesh::localCoordinates(const Block& block, const Vec3& x, Vec3& 
   const auto& corner = block.corner;
   xi = Vec3::Constant(0.5);
   for (int iteration = 0; iteration < 20; ++iteration) {
-    Vec3 at = Vec3::Zero();
-    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
-    for (int o = 0; o < 8; ++o) {
-      double f[3], df[3];
-      for (int d = 0; d < 3; ++d) {
-        const bool hi = (o >> d) & 1;
-        f[d] = hi ? xi[d] : 1.0 - xi[d];
-        df[d] = hi ? 1.0 : -1.0;
-      }
-      at += f[0] * f[1] * f[2] * corner[o];
-      jacobian.col(0) += df[0] * f[1] * f[2] * corner[o];
-      jacobian.col(1) += f[0] * df[1] * f[2] * corner[o];
-      jacobian.col(2) += f[0] * f[1] * df[2] * corner[o];
-    }
+    Vec3 at;
+    Eigen::Matrix3d jacobian;
+    trilinearMap(corner, xi, at, jacobian);
     const double det = jacobian.determinant();
     if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
     const Vec3 step = jacobian.inverse() * (at - x);
@@ -555,20 +563,9 @@ std::vector<double> stencilVolumes(const PolyStencilMesh& stencils, const std::v
           const int eighth = (g >> d) & 1, node = (g >> (d + 3)) & 1;
           xi[d] = 0.5 * eighth + 0.25 + (node ? gauss : -gauss) * 0.5;
         }
-        Vec3 at = Vec3::Zero();
-        Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
-        for (int o = 0; o < 8; ++o) {
-          double f[3], df[3];
-          for (int d = 0; d < 3; ++d) {
-            const bool hi = (o >> d) & 1;
-            f[d] = hi ? xi[d] : 1.0 - xi[d];
-            df[d] = hi ? 1.0 : -1.0;
-          }
-          at += f[0] * f[1] * f[2] * corner[o];
-          jacobian.col(0) += df[0] * f[1] * f[2] * corner[o];
-          jacobian.col(1) += f[0] * df[1] * f[2] * corner[o];
-          jacobian.col(2) += f[0] * f[1] * df[2] * corner[o];
-        }
+        Vec3 at;
+        Eigen::Matrix3d jacobian;
+        trilinearMap(corner, xi, at, jacobian);
         const double w = std::abs(jacobian.determinant());
         samples.emplace_back(at, w);
         sum += w;

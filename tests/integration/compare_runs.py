@@ -63,12 +63,17 @@ def compare_foam(a, b, rtol):
         nb, vb = na, vb * (len(va) // max(len(vb), 1))
     if na != nb or len(va) != len(vb):
         sys.exit(f"compare_runs.py: {a}: {na} cells, {b}: {nb}")
-    scale = max(max(abs(x) for x in va), max(abs(x) for x in vb), 1e-300)
-    worst = max(abs(x - y) for x, y in zip(va, vb)) / scale
+    worst, scale = largest_relative_difference(va, vb)
     print(f"{a} vs {b}: {na} cells, max |a-b| / max|a| = {worst:.3e} (scale {scale:.6g})")
     if worst > rtol:
         sys.exit(f"compare_runs.py: FAILED: largest relative difference {worst:.3e} > {rtol:g}")
     print(f"compare_runs.py: OK, largest relative difference {worst:.3e} <= {rtol:g}")
+
+
+def largest_relative_difference(va, vb):
+    """The largest |a - b| over the values' largest magnitude, and that magnitude."""
+    scale = max(max(abs(x) for x in va), max(abs(x) for x in vb), 1e-300)
+    return max(abs(x - y) for x, y in zip(va, vb)) / scale, scale
 
 
 def block_standard_error(values, blocks=5):
@@ -86,8 +91,7 @@ def compare_thermo_rows(a, b, column, first_step, rtol):
     va, vb = thermo_column(a, column, first_step), thermo_column(b, column, first_step)
     if len(va) != len(vb):
         sys.exit(f"compare_runs.py: FAILED: {len(va)} rows of {column} vs {len(vb)}")
-    scale = max(max(abs(v) for v in va), max(abs(v) for v in vb), 1e-300)
-    worst = max(abs(x - y) for x, y in zip(va, vb)) / scale
+    worst, scale = largest_relative_difference(va, vb)
     print(f"{column}: {len(va)} rows, largest difference {worst:.3e} of the column's largest magnitude {scale:.6g}")
     if worst > rtol:
         sys.exit(f"compare_runs.py: FAILED: {worst:.3e} > {rtol:g}")

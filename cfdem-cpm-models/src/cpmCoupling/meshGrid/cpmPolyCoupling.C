@@ -89,8 +89,9 @@ Foam::cpmPolyCoupling::cpmPolyCoupling(const fvMesh& mesh, const word& model)
     else if (model != "divided")
     {
         FatalErrorInFunction
-            << "voidFractionModel " << model << " does not run on this mesh, which is not a uniform Cartesian"
-            << " grid: use centre or divided (CFDEM's models; trilinear needs the uniform grid)" << exit(FatalError);
+            << "voidFractionModel " << model << " does not run on the general path of any mesh, which this"
+            << " coupling takes: use centre or divided (CFDEM's models; trilinear needs the uniform grid's"
+            << " fast path)" << exit(FatalError);
     }
     processorFace_.assign(cells_.numFaces() - cells_.numInternalFaces(), 0);
     for (const polyPatch& patch : mesh.boundaryMesh())
