@@ -20,8 +20,8 @@
 # cpm-general) does the same for CPM: fix cpm on its uniform grid (cells 3 15
 # 45) and on the CFD mesh itself (mesh ../CFD/constant/polyMesh with the
 # box's six planes as surfaces, the general path of cpm-core and the
-# coupling, with CFDEM's divided void fraction), both without the cell
-# files (the general path has none).
+# coupling), both with CFDEM's divided void fraction and without the cell
+# files (the general path has neither trilinear nor cell files).
 # Runs go to out/bench-speed/ (the previous one is removed unless --keep).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -89,13 +89,14 @@ for r in $runs; do
          rm -rf "$out/$r-case"; cp -r "$root/cases/goldschmidt" "$out/$r-case"
          script="$out/$r-case/DEM/in.liggghts_cpm"
          sed -i "s| vtk 2500 post/cpm_cells\$||" "$script"
+         # CFDEM's divided void fraction on both paths (the general path has no
+         # trilinear), so that the two differ by the path alone
+         sed -i "s|^voidFractionModel .*|voidFractionModel   divided;|" "$out/$r-case/CFD/constant/couplingProperties"
          if [ "$r" = cpm-general ]; then
            planes='surface primitive xplane 0 surface primitive xplane ${xhi} surface primitive yplane 0'
            planes="$planes"' surface primitive yplane ${yhi} surface primitive zplane 0 surface primitive zplane ${zhi}'
            sed -i "s|cpm cells 3 15 45 |cpm mesh ../CFD/constant/polyMesh $planes |" "$script"
            grep -q "cpm mesh" "$script" || { echo "speed.sh: no fix cpm cells line in $script" >&2; exit 1; }
-           # the general path maps the gas with CFDEM's models (trilinear is the grid's)
-           sed -i "s|^voidFractionModel .*|voidFractionModel   divided;|" "$out/$r-case/CFD/constant/couplingProperties"
          fi
          run "$r" "$out/$r-case" cpmfoam cpm --end "${cpm[1]}" ;;
     *) echo "speed.sh: --runs: unknown run '$r' (mppic, dem, cpm, dem-uniform, dem-general, cpm-uniform, cpm-general)" >&2; exit 2 ;;
