@@ -46,6 +46,13 @@ class FoamTokens {
       ++pos_;
       return std::string(1, c);
     }
+    if (c == '"') {   // a quoted string, its ';' included (the header's arch "LSB;label=32;scalar=64")
+      const std::size_t end = text_.find('"', pos_ + 1);
+      if (end == std::string::npos) fail("has a quoted string without its closing quote");
+      const std::string quoted = text_.substr(pos_ + 1, end - pos_ - 1);
+      pos_ = end + 1;
+      return quoted;
+    }
     const std::size_t start = pos_;
     while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_])) &&
            std::string("(){};").find(text_[pos_]) == std::string::npos)
@@ -80,6 +87,10 @@ class FoamTokens {
   long long listStart(const char* what) {
     const long long n = integer(what);
     if (n < 0) fail("declares a list of " + std::to_string(n) + " " + what);
+    // every entry takes a byte at least: a longer list is a corrupt length, not a memory request
+    if (static_cast<unsigned long long>(n) > text_.size())
+      fail("declares a list of " + std::to_string(n) + " " + what + ", more than the file's " +
+           std::to_string(text_.size()) + " bytes hold");
     expect("(", "the list's opening bracket");
     return n;
   }
@@ -88,9 +99,9 @@ class FoamTokens {
   // the header's arch width (label=32 or 64), scalars of 64 bits, in the
   // byte order of this machine (LSB; an MSB file is refused in the header).
   std::vector<std::int64_t> binaryLabels(long long n) {
-    std::vector<std::int64_t> out(static_cast<std::size_t>(n));
     const std::size_t width = labelBits_ / 8;
-    need(n * width, "labels");
+    need(n, width, "labels");
+    std::vector<std::int64_t> out(static_cast<std::size_t>(n));
     for (auto& v : out) {
       if (width == 4) {
         std::int32_t x;
@@ -104,8 +115,8 @@ class FoamTokens {
     return out;
   }
   std::vector<double> binaryScalars(long long n) {
+    need(n, 8, "scalars");
     std::vector<double> out(static_cast<std::size_t>(n));
-    need(n * 8, "scalars");
     std::memcpy(out.data(), text_.data() + pos_, out.size() * 8);
     pos_ += out.size() * 8;
     return out;
@@ -126,8 +137,8 @@ class FoamTokens {
       }
     }
   }
-  void need(long long bytes, const char* what) const {
-    if (pos_ + static_cast<std::size_t>(bytes) > text_.size())
+  void need(long long count, std::size_t width, const char* what) const {
+    if (count < 0 || static_cast<unsigned long long>(count) > (text_.size() - pos_) / width)
       fail(std::string("ends inside its binary list of ") + what + ": cut short");
   }
   void readHeader() {
@@ -185,7 +196,7 @@ PolyMeshData readOpenFoamPolyMesh(const std::string& directory) {
     FoamTokens in(directory, "points");
     const long long n = in.listStart("points");
     if (in.binary()) {
-      m.points = in.binaryScalars(3 * n);
+      m.points = in.binaryScalars(3 * n);   // n <= the file's size, so 3 n fits
     } else {
       m.points.reserve(3 * static_cast<std::size_t>(n));
       for (long long i = 0; i < n; ++i) {

@@ -85,7 +85,8 @@ PolyStencilMesh::PolyStencilMesh(const PolyMesh& mesh) : mesh_(mesh) {
           ++count;
         }
       }
-      if (count != 1) valid = false;
+      // a degenerate cell: no single opposite, a 4th pair, or an opposite already in another pair
+      if (count != 1 || (!paired[i] && (d == 3 || paired[opposite]))) valid = false;
       else if (!paired[i]) {
         paired[i] = paired[opposite] = true;
         dir.faces[d++] = {{fb[i], fb[opposite]}};

@@ -46,17 +46,23 @@ void writeRaw(std::ofstream& out, const std::vector<From>& values) {
   }
 }
 
-// The mesh in OpenFOAM's binary layout (writeFormat binary): 32-bit labels,
-// faces as a faceCompactList, each list's values as raw bytes.
-fs::path writeBinaryMesh(const PolyMeshData& m, const std::string& name) {
+// The mesh in OpenFOAM's binary layout (writeFormat binary): labels of
+// labelBits, faces as a faceCompactList, each list's values as raw bytes.
+fs::path writeBinaryMesh(const PolyMeshData& m, const std::string& name, int labelBits = 32) {
   const fs::path dir = fs::temp_directory_path() / ("cpm_openfoam_mesh_" + name) / "constant" / "polyMesh";
   fs::create_directories(dir);
+  const auto labels = [&](std::ofstream& out, const std::vector<std::int64_t>& values) {
+    if (labelBits == 64)
+      writeRaw<std::int64_t>(out, values);
+    else
+      writeRaw<std::int32_t>(out, values);
+  };
   const auto header = [&](std::ofstream& out, const char* cls, const char* object) {
     char buffer[1024];
     std::snprintf(buffer, sizeof buffer,
-                  "FoamFile\n{\n    version 2.0;\n    format binary;\n    class %s;\n    arch \"LSB;label=32;scalar=64\";\n"
+                  "FoamFile\n{\n    version 2.0;\n    format binary;\n    class %s;\n    arch \"LSB;label=%d;scalar=64\";\n"
                   "    object %s;\n}\n\n",
-                  cls, object);
+                  cls, labelBits, object);
     out << buffer;
   };
   {
@@ -70,16 +76,16 @@ fs::path writeBinaryMesh(const PolyMeshData& m, const std::string& name) {
     std::ofstream out(dir / "faces", std::ios::binary);
     header(out, "faceCompactList", "faces");
     out << m.faceStart.size() << "\n(";
-    writeRaw<std::int32_t>(out, m.faceStart);
+    labels(out, m.faceStart);
     out << ")\n\n" << m.facePoints.size() << "\n(";
-    writeRaw<std::int32_t>(out, m.facePoints);
+    labels(out, m.facePoints);
     out << ")\n";
   }
   for (const auto& [file, list] : {std::pair{"owner", &m.owner}, std::pair{"neighbour", &m.neighbour}}) {
     std::ofstream out(dir / file, std::ios::binary);
     header(out, "labelList", file);
     out << list->size() << "\n(";
-    writeRaw<std::int32_t>(out, *list);
+    labels(out, *list);
     out << ")\n";
   }
   return dir;
@@ -129,8 +135,10 @@ fs::path writeMesh(const PolyMeshData& m, const std::string& name, bool compactF
 
 TEST(OpenFoamMesh, ReadsBackWhatOpenFoamsLayoutHolds) {
   const PolyMeshData m = test::oGridCylinder(4, 3, 4, 0.03, 0.04);
-  for (int kind = 0; kind < 3; ++kind) {   // faceList, faceCompactList, binary
-    const fs::path dir = kind == 2 ? writeBinaryMesh(m, "binary_ok") : writeMesh(m, kind ? "compact" : "list", kind == 1);
+  for (int kind = 0; kind < 4; ++kind) {   // faceList, faceCompactList, binary with 32- and 64-bit labels
+    const fs::path dir = kind == 3   ? writeBinaryMesh(m, "binary64", 64)
+                         : kind == 2 ? writeBinaryMesh(m, "binary32")
+                                     : writeMesh(m, kind ? "compact" : "list", kind == 1);
     const PolyMeshData read = readOpenFoamPolyMesh(dir.string());
     EXPECT_EQ(read.points, m.points);
     EXPECT_EQ(read.faceStart, m.faceStart);
@@ -172,6 +180,17 @@ TEST(OpenFoamMesh, BadFilesAreNamed) {
     const fs::path dir = writeBinaryMesh(m, "msb");
     replaceInFile(dir / "owner", "LSB;", "MSB;");
     EXPECT_NE(errorOf(dir).find("owner is binary with the byte order MSB"), std::string::npos) << errorOf(dir);
+  }
+  {
+    const fs::path dir = writeBinaryMesh(m, "single");
+    replaceInFile(dir / "points", "scalar=64", "scalar=32");
+    EXPECT_NE(errorOf(dir).find("points is binary with 32-bit scalars"), std::string::npos) << errorOf(dir);
+  }
+  {
+    const fs::path dir = writeMesh(m, "length");
+    replaceInFile(dir / "owner", "36\n(", "3600000000000\n(");
+    EXPECT_NE(errorOf(dir).find("owner declares a list of 3600000000000 labels, more than the file's"), std::string::npos)
+        << errorOf(dir);
   }
   {
     const fs::path dir = writeBinaryMesh(m, "cut");

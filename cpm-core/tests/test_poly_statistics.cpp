@@ -47,8 +47,8 @@ TEST(PolyStatistics, UniformMeshGivesTheGridsSumsAndFields) {
   CellFields gridFields(grid.numCells()), meshFields;
   const StatisticsOptions options;
   finaliseCellStatistics(grid, onGrid.data(), options, gridFields);
-  std::vector<double> volumes(mesh.numCells()), packing;
-  for (std::size_t c = 0; c < mesh.numCells(); ++c) volumes[c] = mesh.cellVolume(c);
+  std::vector<double> packing;
+  const std::vector<double> volumes = stencilVolumes(stencils, {}, 0.0);   // W_c: V_c on a uniform mesh
   const std::vector<double> edges = polyCellEdges(stencils);
   for (double e : edges) EXPECT_NEAR(e, grid.minSpacing(), 1e-15);
   finalisePolyCellStatistics(stencils, onMesh.data(), edges, volumes, options, meshFields, packing);

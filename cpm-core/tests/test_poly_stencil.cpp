@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -142,6 +143,72 @@ TEST(PolyStencil, FaceGradientOfALinearFieldIsExactOnAGradedMesh) {
     EXPECT_LT((at - slope).norm(), 1e-9 * slope.norm());
   }
   EXPECT_GT(interior, 300);
+}
+
+TEST(PolyStencil, TheKeyRebuildsTheStencilOnCurvedMeshes) {
+  // stencilFromKey (the collision update's stencil from the mapping's key)
+  // gives stencil()'s weights and staggered faces, bit for bit, on the
+  // curved one-block cylinder and the O-grid (fallbacks included).
+  for (const PolyMeshData& data : {test::hexMesh(10, 10, 4, test::cylinder(10, 4, 0.03, 0.04)),
+                                   test::oGridCylinder(4, 3, 4, 0.03, 0.04)}) {
+    const PolyMesh mesh(data);
+    const PolyStencilMesh stencils(mesh);
+    int keyed = 0;
+    for (const Vec3& p : pointsIn(mesh, 3000, 23)) {
+      const long c = mesh.cellOf(p.data());
+      PolyStencil full, weightsOnly, fromKey;
+      PolyStencilKey key;
+      stencils.stencil(static_cast<std::size_t>(c), p.data(), full, true);
+      stencils.stencil(static_cast<std::size_t>(c), p.data(), weightsOnly, false, &key);
+      stencils.stencilFromKey(static_cast<std::size_t>(c), p.data(), key, fromKey);
+      keyed += key.block >= 0;
+      ASSERT_EQ(fromKey.size, full.size);
+      ASSERT_EQ(fromKey.staggered, full.staggered);
+      for (int q = 0; q < full.size; ++q) {
+        EXPECT_EQ(fromKey.cell[q], full.cell[q]);
+        EXPECT_EQ(fromKey.weight[q], full.weight[q]);
+        EXPECT_EQ(weightsOnly.weight[q], full.weight[q]);
+      }
+      if (full.staggered)
+        for (int d = 0; d < 3; ++d)
+          for (int q = 0; q < 8; ++q) {
+            EXPECT_EQ(fromKey.face[d][q], full.face[d][q]);
+            EXPECT_EQ(fromKey.faceWeight[d][q], full.faceWeight[d][q]);
+          }
+      EXPECT_EQ((fromKey.normalsInverse - full.normalsInverse).norm(), 0.0);
+    }
+    EXPECT_GT(keyed, 2500);
+  }
+}
+
+TEST(PolyStencil, FaceVectorOfExactFaceValuesIsExactOnCurvedMeshes) {
+  // The face-staggered interpolation itself, on meshes whose face normals
+  // vary across a block (the normals' matrix solved per point): given each
+  // face's exact normal component of a uniform vector, it returns that
+  // vector at every point, staggered or (at the O-grid's corners) through
+  // the reconstruction. What the face values of a gradient are on a skewed
+  // mesh is the normal gradient's business: the uncorrected one of section
+  // 7a is off by up to the full gradient on the one-block cylinder's corner
+  // cells (docs/cpm-core.md "Meshes").
+  const Vec3 vector(3.0, -2.0, 5.0);
+  for (const PolyMeshData& data : {test::hexMesh(10, 10, 4, test::cylinder(10, 4, 0.03, 0.04)),
+                                   test::oGridCylinder(4, 3, 4, 0.03, 0.04)}) {
+    const PolyMesh mesh(data);
+    const PolyStencilMesh stencils(mesh);
+    std::vector<double> g(mesh.numFaces()), reconstructed(3 * mesh.numCells());
+    for (std::size_t f = 0; f < mesh.numFaces(); ++f) g[f] = vector.dot(mesh.faceArea(f).normalized());
+    stencils.reconstruct(g.data(), reconstructed.data());
+    int staggered = 0, varying = 0;
+    for (const Vec3& p : pointsIn(mesh, 3000, 29)) {
+      PolyStencil s;
+      ASSERT_TRUE(stencils.locate(p.data(), -1, s));
+      staggered += s.staggered;
+      varying += s.staggered && (s.normalsInverse - Eigen::Matrix3d::Identity()).norm() > 1e-3;
+      EXPECT_LT((stencils.faceVector(s, g.data(), reconstructed.data()) - vector).norm(), 1e-12 * vector.norm());
+    }
+    EXPECT_GT(staggered, 2000);
+    EXPECT_GT(varying, 500);   // the normals do vary: the per-point solve is tested
+  }
 }
 
 TEST(PolyStencil, WeightsArePositiveSumToOneAndTheMappingConservesVolume) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -132,9 +133,28 @@ TEST(PolyStepper, OptionsNotYetOnAGeneralMeshAreRefusedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("implicit packing"), std::string::npos) << e.what();
   }
-  options = StepperOptions{};
-  options.dissipation.model = Dissipation::Collisional;
-  EXPECT_THROW(PolyStepper(mesh, {}, options), std::invalid_argument);
+  const auto refusal = [&](const StepperOptions& o) {
+    try {
+      PolyStepper stepper(mesh, {}, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  struct Case { const char* names; std::function<void(StepperOptions&)> set; };
+  const std::vector<Case> cases = {
+      {"viscous limit 'stick'", [](StepperOptions& o) { o.collision.viscousLimit = ViscousLimit::Stick; }},
+      {"continuum wall friction", [](StepperOptions& o) { o.wallFriction = WallFriction::Continuum; }},
+      {"wall layer's own gradient", [](StepperOptions& o) { o.wallGradient = WallGradient::CentreOfMass; }},
+      {"collisional dissipation closures", [](StepperOptions& o) { o.dissipation.model = Dissipation::Collisional; }},
+      {"collisional dissipation closures", [](StepperOptions& o) { o.dissipation.pressure = CollisionalPressure::Kinetic; }},
+      {"collisional dissipation closures", [](StepperOptions& o) { o.dissipation.viscosity = CollisionalViscosity::Kinetic; }},
+  };
+  for (const Case& k : cases) {
+    StepperOptions o;
+    k.set(o);
+    EXPECT_NE(refusal(o).find(k.names), std::string::npos) << refusal(o);
+  }
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ class FixCPM : public Fix {
   // keyword 'mesh': the number of the mesh's cells (-1 on the uniform grid),
   // for the CFD coupling's check that fix cpm's mesh is the CFD mesh
   long meshCells() const;
+  double meshVolume() const;   // the mesh's total cell volume [m^3] (-1 on the uniform grid)
   const double *gridHi() const { return gridHi_; }
   // The smallest cell extent of the grid [m] (the checks' and the sort bin's length)
   double smallestCellSize() const

@@ -23,21 +23,26 @@ struct FixCpmMesh::Surfaces {
 
 FixCpmMesh::FixCpmMesh(const FixCpmOptions& options) : surfaces_(new Surfaces) {
   mesh_.reset(new cpm::PolyMesh(cpm::readOpenFoamPolyMesh(options.meshPath)));
-  // the particles' side of each surface: the mesh's centroid's
-  cpm::Vec3 centroid = cpm::Vec3::Zero();
-  double volume = 0.0;
-  for (std::size_t c = 0; c < mesh_->numCells(); ++c) {
-    centroid += mesh_->cellVolume(c) * mesh_->cellCentre(c);
-    volume += mesh_->cellVolume(c);
-  }
-  centroid /= volume;
-  cpm::WallParameters parameters;   // keyword 'wall all e mu beta0' (its xlo entry)
+  volume_ = 0.0;
+  for (std::size_t c = 0; c < mesh_->numCells(); ++c) volume_ += mesh_->cellVolume(c);
+  cpm::WallParameters parameters;   // keyword 'wall all e mu beta0' (the parser refuses one face's)
   parameters.restitution = options.walls[XLO].restitution;
   parameters.friction = options.walls[XLO].friction;
   parameters.tangentialRestitution = options.walls[XLO].tangentialRestitution;
   for (const SurfaceOption& s : options.surfaces) {
     cpm::SurfaceWall wall = cpm::primitiveWall(s.type, s.values, true, parameters);
-    if (cpm::nearestContact(wall, centroid).distance < 0.0) {   // the mesh is on the other side
+    // the particles' side: that of the cells whose boundary faces lie on the
+    // surface (an annulus' inner cylinder has its cells outside); a surface
+    // that no face lies on keeps the side of the mesh's centroid
+    double side = 0.0;
+    for (std::size_t f = mesh_->numInternalFaces(); f < mesh_->numFaces(); ++f)
+      if (onSurface(wall, f)) side += cpm::nearestContact(wall, mesh_->cellCentre(std::size_t(mesh_->owner(f)))).distance;
+    if (side == 0.0) {
+      cpm::Vec3 centroid = cpm::Vec3::Zero();
+      for (std::size_t c = 0; c < mesh_->numCells(); ++c) centroid += mesh_->cellVolume(c) * mesh_->cellCentre(c);
+      side = cpm::nearestContact(wall, centroid / volume_).distance;
+    }
+    if (side < 0.0) {   // the mesh is on the other side
       if (wall.shape == cpm::SurfaceShape::Plane)
         wall.normal = -wall.normal;
       else
@@ -61,15 +66,19 @@ void FixCpmMesh::boundingBox(double lo[3], double hi[3]) const {
   }
 }
 
+// On a surface: the face's centre within a quarter of the face's size of
+// it (a chord of a cylinder's polygon lies a few percent of its width
+// inside the circle).
+bool FixCpmMesh::onSurface(const cpm::SurfaceWall& wall, std::size_t f) const {
+  const double tolerance = 0.25 * std::sqrt(mesh_->faceArea(f).norm());
+  return std::abs(cpm::nearestContact(wall, mesh_->faceCentre(f)).distance) <= tolerance;
+}
+
 std::string FixCpmMesh::boundaryOffSurfaces() const {
   std::size_t off = 0, first = 0;
   for (std::size_t f = mesh_->numInternalFaces(); f < mesh_->numFaces(); ++f) {
-    // on a surface: within a quarter of the face's size (a chord of a
-    // cylinder's polygon lies a few percent of its width inside the circle)
-    const cpm::Vec3 centre = mesh_->faceCentre(f);
-    const double tolerance = 0.25 * std::sqrt(mesh_->faceArea(f).norm());
     bool on = false;
-    for (const cpm::SurfaceWall& w : surfaces_->walls) on = on || std::abs(cpm::nearestContact(w, centre).distance) <= tolerance;
+    for (const cpm::SurfaceWall& w : surfaces_->walls) on = on || onSurface(w, f);
     if (!on && off++ == 0) first = f;
   }
   if (off == 0) return "";

@@ -15,19 +15,21 @@
 
 #include "fix_cpm_options.h"
 
-namespace cpm { class PolyMesh; class PolyStepper; }
+namespace cpm { class PolyMesh; class PolyStepper; struct SurfaceWall; }
 
 namespace cfdcpm {
 
 class FixCpmMesh {
  public:
-  // Reads options.meshPath (OpenFOAM's ASCII polyMesh) and makes the
-  // surfaces, each on the side of the mesh's centroid. Throws
+  // Reads options.meshPath (OpenFOAM's polyMesh, ascii or binary) and makes
+  // the surfaces, each on the side of the cells whose boundary faces lie on
+  // it (of the mesh's centroid where none does). Throws
   // std::runtime_error or std::invalid_argument naming what is wrong.
   explicit FixCpmMesh(const FixCpmOptions& options);
   ~FixCpmMesh();
 
   std::size_t numCells() const;
+  double volume() const { return volume_; }   // of all cells [m^3]
   double smallestCellSize() const { return smallestCell_; }
   void boundingBox(double lo[3], double hi[3]) const;
   // Every boundary face must lie on a surface, or particles leave the
@@ -52,7 +54,8 @@ class FixCpmMesh {
   struct Surfaces;
   std::unique_ptr<Surfaces> surfaces_;
   std::unique_ptr<cpm::PolyStepper> stepper_;
-  double smallestCell_ = 0.0;
+  double smallestCell_ = 0.0, volume_ = 0.0;
+  bool onSurface(const cpm::SurfaceWall& wall, std::size_t boundaryFace) const;
 };
 
 }  // namespace cfdcpm

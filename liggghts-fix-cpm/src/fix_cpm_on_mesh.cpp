@@ -32,6 +32,7 @@ void FixCPM::readMesh()
 }
 
 long FixCPM::meshCells() const { return mesh_ ? long(mesh_->numCells()) : -1; }
+double FixCPM::meshVolume() const { return mesh_ ? mesh_->volume() : -1.0; }
 
 // What the general path does not have yet, and the walls the mesh needs.
 void FixCPM::checkMeshRun()
@@ -64,10 +65,11 @@ void FixCPM::stopIfAtomsOutsideMesh(const char *when)
   const cpm::PolyStepper &stepper = mesh_->stepper();
   if (stepper.particlesOutside() == 0) return;
   const std::size_t i = stepper.firstOutside();
-  char msg[400];
+  char msg[600];
   snprintf(msg, sizeof msg,
-           "fix cpm: %zu atom(s) %s are in no cell of the mesh '%s', e.g. atom " TAGINT_FORMAT " at (%g, %g, %g) (the "
-           "mesh spans [%g, %g] x [%g, %g] x [%g, %g])",
+           "fix cpm: %zu atom(s) %s are in no cell of the mesh '%s', e.g. atom " TAGINT_FORMAT " at (%g, %g, %g): "
+           "beyond its boundary faces (a curved wall's mesh is a polygon of faces inside it), in a box that spans "
+           "[%g, %g] x [%g, %g] x [%g, %g]",
            stepper.particlesOutside(), when, options_.meshPath.c_str(), atom->tag[i], atom->x[i][0], atom->x[i][1],
            atom->x[i][2], gridLo_[0], gridHi_[0], gridLo_[1], gridHi_[1], gridLo_[2], gridHi_[2]);
   error->one(FLERR, msg);
@@ -83,7 +85,7 @@ void FixCPM::setupOnMesh()
   checkInitialPacking();
   firstStepOfRun_ = true;
   if (comm->me == 0) {
-    char msg[256];
+    char msg[512];
     snprintf(msg, sizeof msg, "fix cpm: mesh %s: %zu cells, smallest cell %g m, memory %.1f MiB\n",
              options_.meshPath.c_str(), mesh_->numCells(), meshCellSize_, memory_usage() / 1048576.0);
     if (screen) fputs(msg, screen);

@@ -337,7 +337,14 @@ FixCpmOptions parseFixCpmOptions(const Args& args) {
          "bounds (keyword 'wall')");
   if (has("mesh") && has("bounds"))
     fail("keyword 'bounds' sets the uniform grid's box; with 'mesh' the cells are the mesh's: remove it");
-  if (has("mesh")) return checkedRest(given, o);
+  if (has("mesh")) {
+    for (int f = 1; f < NUM_WALL_FACES; ++f)
+      if (o.walls[f].restitution != o.walls[XLO].restitution || o.walls[f].friction != o.walls[XLO].friction ||
+          o.walls[f].tangentialRestitution != o.walls[XLO].tangentialRestitution)
+        fail("keyword 'wall': with 'mesh' the walls are the surfaces, all with the same e_w mu_w beta0: give them "
+             "as 'wall all E MU BETA0' (a box face such as xlo names no surface)");
+    return checkedRest(given, o);
+  }
   const double cells = double(o.cells[0]) * double(o.cells[1]) * double(o.cells[2]);
   if (cells > double(INT_MAX))
     fail("keyword 'cells': " + numberText(cells) + " cells is more than a grid can index (" + std::to_string(INT_MAX) +

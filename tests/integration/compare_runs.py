@@ -13,8 +13,9 @@
       the time average of a thermo column over steps >= STEP agrees to R
       (relative), or within K standard errors of the difference (from block
       means), for statistics that only agree within sampling noise.
-      With --each-row: every row's value agrees to R relative to the
-      column's largest magnitude (two paths that must agree to round-off).
+      With --each-row: every row's value agrees to R relative to its own
+      magnitude (two paths that must agree to round-off; rows that are 0 in
+      both agree).
 Only the standard library is used.
 """
 import argparse
@@ -91,8 +92,8 @@ def compare_thermo_rows(a, b, column, first_step, rtol):
     va, vb = thermo_column(a, column, first_step), thermo_column(b, column, first_step)
     if len(va) != len(vb):
         sys.exit(f"compare_runs.py: FAILED: {len(va)} rows of {column} vs {len(vb)}")
-    worst, scale = largest_relative_difference(va, vb)
-    print(f"{column}: {len(va)} rows, largest difference {worst:.3e} of the column's largest magnitude {scale:.6g}")
+    worst = max((abs(x - y) / max(abs(x), abs(y)) if (x or y) else 0.0) for x, y in zip(va, vb))
+    print(f"{column}: {len(va)} rows, largest difference {worst:.3e} of the row's own magnitude")
     if worst > rtol:
         sys.exit(f"compare_runs.py: FAILED: {worst:.3e} > {rtol:g}")
     print("compare_runs.py: OK")

@@ -321,4 +321,6 @@ TEST(FixCpmOptions, MeshAndSurfacesInPlaceOfCells) {
             std::string::npos);
   EXPECT_NE(errorOf("mesh M surface stl x.stl").find("unknown kind of surface 'stl' (valid: primitive)"), std::string::npos);
   EXPECT_NE(errorOf("mesh").find("keyword 'mesh' is missing its value"), std::string::npos);
+  EXPECT_NE(errorOf("mesh M wall zlo 0.9 0.3 0").find("with 'mesh' the walls are the surfaces"), std::string::npos);
+  EXPECT_EQ(errorOf("mesh M wall all 0.9 0.3 0"), "");
 }

@@ -111,6 +111,8 @@ public:
     //  number of cells of that mesh; -1 when fix cpm is on a uniform grid
     //  (cpmGrid) or there is none
     virtual long cpmMeshCells() const { return -1; }
+    //- and that mesh's total cell volume [m^3] (-1 as above)
+    virtual double cpmMeshVolume() const { return -1.0; }
 
     //- This rank's particle sub-domain (false: unknown; the coupling then
     //  works on the whole grid on every rank)

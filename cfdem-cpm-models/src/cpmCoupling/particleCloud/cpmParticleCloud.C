@@ -195,6 +195,13 @@ void Foam::cpmParticleCloud::chooseMesh()
     const char* const needs = cpmMode() && !cpmOnMesh ? "fix cpm on its uniform grid (fix cpm cells NX NY NZ)"
         : reachableWallFraction_ ? "solidsFractionAtWalls reachable"
         : facePressureGradient_ ? "pressureGradientAtParticles face" : nullptr;
+    if (needs && cpmOnMesh)
+    {
+        FatalErrorInFunction
+            << needs << " needs the uniform grid's fast path, which the coupling does not take when fix cpm runs on"
+            << " the mesh (its keyword 'mesh'): use solidsFractionAtWalls fold and pressureGradientAtParticles cell"
+            << " (docs/cpmFoam.md, \"Any mesh\")" << exit(FatalError);
+    }
     if (needs)
     {
         FatalErrorInFunction
@@ -215,11 +222,13 @@ void Foam::cpmParticleCloud::checkCpmGridIsMesh() const
     if (meshCells >= 0)
     {
         const label cfdCells = returnReduce(mesh_.nCells(), sumOp<label>());
-        if (meshCells != long(cfdCells))
+        const double cfdVolume = gSum(mesh_.V()), cpmVolume = exchange_->cpmMeshVolume();
+        if (meshCells != long(cfdCells) || std::abs(cpmVolume - cfdVolume) > 1e-9*cfdVolume)
         {
             FatalErrorInFunction
-                << "fix cpm's mesh has " << meshCells << " cells, the CFD mesh " << cfdCells << ": give fix cpm"
-                << " the CFD case's own mesh (mesh ../CFD/constant/polyMesh)" << exit(FatalError);
+                << "fix cpm's mesh has " << meshCells << " cells of " << cpmVolume << " m^3 in all, the CFD mesh "
+                << cfdCells << " of " << cfdVolume << " m^3: give fix cpm the CFD case's own mesh"
+                << " (mesh ../CFD/constant/polyMesh)" << exit(FatalError);
         }
         return;
     }

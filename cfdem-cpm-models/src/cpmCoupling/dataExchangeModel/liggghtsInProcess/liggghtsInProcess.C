@@ -559,6 +559,12 @@ public:
         return fix ? fix->meshCells() : -1;
     }
 
+    double cpmMeshVolume() const override
+    {
+        const LAMMPS_NS::FixCPM* fix = cpmFix();
+        return fix ? fix->meshVolume() : -1.0;
+    }
+
     std::vector<particleWall> particleWalls() const override
     {
         std::vector<particleWall> walls;
