@@ -298,6 +298,11 @@ if(TARGET cpmCouplingCheck)
   add_test(NAME liggghts_fix_cpm_cylinder_mesh_settle
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cylinder-cpm.sh ${LIGGGHTS_EXE} ${TEST_WORK}/cylinder_mesh_settle)
   set_tests_properties(liggghts_fix_cpm_cylinder_mesh_settle PROPERTIES LABELS integration TIMEOUT 300)
+  # ... and with the mesh's own wall patch as an STL side wall (surfaceMeshExtract; fix cpm's
+  # surface stl, its triangles in buckets): the same bed settles, no centre past the facets
+  add_test(NAME liggghts_fix_cpm_cylinder_mesh_settle_stl
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cylinder-cpm.sh ${LIGGGHTS_EXE} ${TEST_WORK}/cylinder_mesh_settle_stl --stl)
+  set_tests_properties(liggghts_fix_cpm_cylinder_mesh_settle_stl PROPERTIES LABELS integration TIMEOUT 300)
   # the general path on the uniform grid's own cells (read as an OpenFOAM
   # mesh) is the fast path to round-off: 200 steps of a dense agitated bed,
   # every thermo row (max packing, mean Theta, limited corrections, wall

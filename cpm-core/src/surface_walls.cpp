@@ -2,8 +2,13 @@
 #include "cpm/surface_walls.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -98,21 +103,105 @@ SurfaceContact cylinderContact(const SurfaceWall& wall, const Vec3& r) {
   return contact;
 }
 
+}  // namespace
+
+struct TriangleIndex {
+  Vec3 lo = Vec3::Zero(), size = Vec3::Ones();
+  std::array<int, 3> n{{1, 1, 1}};
+  std::vector<std::uint32_t> start, triangles;   // compressed rows: the triangles of each bucket
+  // the bucket of r, or -1 outside the lattice (further than reach from every triangle)
+  long bucket(const Vec3& r) const {
+    long b = 0, stride = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double s = (r[a] - lo[a]) / size[a];
+      if (!(s >= 0.0) || s >= n[a]) return -1;   // also a NaN
+      b += stride * static_cast<long>(s);
+      stride *= n[a];
+    }
+    return b;
+  }
+};
+
+void indexTriangles(SurfaceWall& wall, double reach) {
+  if (wall.shape != SurfaceShape::Triangles || wall.triangles.empty()) return;
+  if (!(reach >= 0.0)) throw std::invalid_argument("cpm: indexTriangles needs a reach >= 0");
+  auto index = std::make_shared<TriangleIndex>();
+  const std::size_t count = wall.numTriangles();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  double edges = 0.0;
+  for (std::size_t t = 0; t < count; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 x = Eigen::Map<const Vec3>(wall.triangles.data() + 9 * t + 3 * k);
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+      edges += (x - Eigen::Map<const Vec3>(wall.triangles.data() + 9 * t + 3 * ((k + 1) % 3))).norm();
+    }
+  const double margin = reach * (1.0 + 1e-9) + 1e-12 * (hi - lo).norm();
+  lo.array() -= margin;
+  hi.array() += margin;
+  // buckets about the size of a triangle (and of the reach), at most 2^21 of them
+  double side = std::max(edges / (3.0 * count), reach);
+  const Vec3 span = hi - lo;
+  while ((span / side).array().ceil().prod() > double(1 << 21)) side *= 1.26;
+  for (int a = 0; a < 3; ++a) {
+    index->n[a] = std::max(1, static_cast<int>(std::ceil(span[a] / side)));
+    index->size[a] = span[a] / index->n[a];
+  }
+  index->lo = lo;
+  const std::size_t buckets = static_cast<std::size_t>(index->n[0]) * index->n[1] * index->n[2];
+  std::vector<std::vector<std::uint32_t>> lists(buckets);
+  for (std::size_t t = 0; t < count; ++t) {
+    Vec3 tlo = Vec3::Constant(std::numeric_limits<double>::max()), thi = -tlo;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 x = Eigen::Map<const Vec3>(wall.triangles.data() + 9 * t + 3 * k);
+      tlo = tlo.cwiseMin(x);
+      thi = thi.cwiseMax(x);
+    }
+    std::array<int, 3> b0, b1;   // the buckets its box, grown by the reach, overlaps
+    for (int a = 0; a < 3; ++a) {
+      b0[a] = std::clamp(static_cast<int>(std::floor((tlo[a] - margin - lo[a]) / index->size[a])), 0, index->n[a] - 1);
+      b1[a] = std::clamp(static_cast<int>(std::floor((thi[a] + margin - lo[a]) / index->size[a])), 0, index->n[a] - 1);
+    }
+    for (int k = b0[2]; k <= b1[2]; ++k)
+      for (int j = b0[1]; j <= b1[1]; ++j)
+        for (int i = b0[0]; i <= b1[0]; ++i)
+          lists[i + static_cast<std::size_t>(index->n[0]) * (j + static_cast<std::size_t>(index->n[1]) * k)].push_back(
+              static_cast<std::uint32_t>(t));
+  }
+  index->start.assign(buckets + 1, 0);
+  for (std::size_t b = 0; b < buckets; ++b) index->start[b + 1] = index->start[b] + static_cast<std::uint32_t>(lists[b].size());
+  index->triangles.reserve(index->start.back());
+  for (const auto& l : lists) index->triangles.insert(index->triangles.end(), l.begin(), l.end());
+  wall.index = index;
+}
+
+namespace {
+
+SurfaceContact triangleContact(const SurfaceWall& wall, const Vec3& r, std::size_t t, SurfaceContact best) {
+  const double* x = wall.triangles.data() + 9 * t;
+  const Vec3 a(x[0], x[1], x[2]), b(x[3], x[4], x[5]), c(x[6], x[7], x[8]);
+  const Vec3 q = nearestPointOnTriangle(r, a, b, c);
+  const double d = (r - q).norm();
+  if (!(d < best.distance)) return best;
+  best.distance = d;
+  const Vec3 faceNormal = (b - a).cross(c - a).normalized();
+  // From the surface to the centre; a centre on the surface takes the
+  // side its face normal points to (the caller then pushes it out along it).
+  best.normal = d > 1e-14 * (b - a).norm() ? Vec3((r - q) / d) : faceNormal;
+  return best;
+}
+
 SurfaceContact trianglesContact(const SurfaceWall& wall, const Vec3& r) {
   SurfaceContact best;
   best.distance = std::numeric_limits<double>::infinity();
-  for (std::size_t t = 0; t < wall.numTriangles(); ++t) {
-    const double* x = wall.triangles.data() + 9 * t;
-    const Vec3 a(x[0], x[1], x[2]), b(x[3], x[4], x[5]), c(x[6], x[7], x[8]);
-    const Vec3 q = nearestPointOnTriangle(r, a, b, c);
-    const double d = (r - q).norm();
-    if (!(d < best.distance)) continue;
-    best.distance = d;
-    const Vec3 faceNormal = (b - a).cross(c - a).normalized();
-    // From the surface to the centre; a centre on the surface takes the
-    // side its face normal points to (the caller then pushes it out along it).
-    best.normal = d > 1e-14 * (b - a).norm() ? Vec3((r - q) / d) : faceNormal;
+  if (wall.index) {   // the triangles of r's bucket: all those within the reach
+    const long b = wall.index->bucket(r);
+    if (b < 0) return best;
+    for (auto k = wall.index->start[b]; k < wall.index->start[b + 1]; ++k)
+      best = triangleContact(wall, r, wall.index->triangles[k], best);
+    return best;
   }
+  for (std::size_t t = 0; t < wall.numTriangles(); ++t) best = triangleContact(wall, r, t, best);
   return best;
 }
 
@@ -190,6 +279,50 @@ std::vector<double> reachableFractions(const PolyMesh& mesh, const std::vector<S
     fraction[c] = inside > 0 ? static_cast<double>(inReach) / static_cast<double>(inside) : 1.0;
   }
   return fraction;
+}
+
+SurfaceWall stlWall(const std::string& path, const WallParameters& parameters, double scale) {
+  const auto fail = [&](const std::string& what) { throw std::runtime_error("STL file " + path + " " + what); };
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("cannot be read (missing?)");
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string data = all.str();
+  SurfaceWall wall;
+  wall.shape = SurfaceShape::Triangles;
+  wall.parameters = parameters;
+  // binary: an 80-byte header, a 32-bit count, 50 bytes per triangle (normal, 3 vertices as floats, 2 spare)
+  std::uint32_t count = 0;
+  if (data.size() >= 84) std::memcpy(&count, data.data() + 80, 4);
+  const bool binary = data.size() >= 84 && data.size() == 84 + 50 * static_cast<std::size_t>(count);
+  if (binary) {
+    for (std::uint32_t t = 0; t < count; ++t)
+      for (int k = 0; k < 9; ++k) {
+        float x;
+        std::memcpy(&x, data.data() + 84 + 50 * static_cast<std::size_t>(t) + 12 + 4 * k, 4);
+        wall.triangles.push_back(scale * static_cast<double>(x));
+      }
+  } else {   // ASCII: solid ... facet normal n n n outer loop vertex x y z (3) endloop endfacet ... endsolid
+    std::istringstream words(data);
+    std::string w;
+    if (!(words >> w) || w != "solid") fail("is neither binary STL nor ASCII STL (no 'solid' at its start)");
+    while (words >> w) {
+      if (w != "vertex") continue;
+      for (int k = 0; k < 3; ++k) {
+        std::string number;
+        if (!(words >> number)) fail("ends inside a vertex: cut short");
+        char* end = nullptr;
+        const double x = std::strtod(number.c_str(), &end);
+        if (*end != '\0' || !std::isfinite(x)) fail("has '" + number + "' where a vertex coordinate belongs");
+        wall.triangles.push_back(scale * x);
+      }
+    }
+    if (wall.triangles.size() % 9 != 0) fail("has a facet without its 3 vertices");
+  }
+  if (wall.triangles.empty()) fail("holds no triangle");
+  for (double x : wall.triangles)
+    if (!std::isfinite(x)) fail("has a vertex that is not finite");
+  return wall;
 }
 
 }  // namespace cpm

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <fstream>
 #include <random>
 #include <stdexcept>
 
@@ -265,6 +268,96 @@ TEST(SurfaceWalls, UniformCentresReadUniformInCellsBoundedByACylinder) {
   EXPECT_LT(worst, 5.0);                                // every cell: its count is the uniform one
   EXPECT_NEAR(wallCorrected / wallCells, 1.0, 0.01);    // no bias at the walls
   EXPECT_LT(wallPlain / wallCells, 0.85);               // which the plain volume has
+}
+
+// The wall of a cylinder's boundary faces as triangles (two per quad face).
+std::vector<double> cylinderTriangles() {
+  const PolyMesh mesh(test::oGridCylinder(6, 3, 8, 0.03, 0.05));
+  std::vector<double> t;
+  for (std::size_t f = mesh.numInternalFaces(); f < mesh.numFaces(); ++f) {
+    const std::int64_t* p = mesh.facePointsBegin(f);
+    const int n = static_cast<int>(mesh.facePointsEnd(f) - p);
+    for (int k = 1; k + 1 < n; ++k)
+      for (std::int64_t i : {p[0], p[k], p[k + 1]}) {
+        const Vec3 x = mesh.point(static_cast<std::size_t>(i));
+        t.insert(t.end(), {x[0], x[1], x[2]});
+      }
+  }
+  return t;
+}
+
+TEST(SurfaceWalls, StlFilesReadAsciiAndBinaryAlike) {
+  const std::vector<double> t = cylinderTriangles();
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream ascii(dir + "/wall_ascii.stl");
+    ascii.precision(9);
+    ascii << "solid wall\n";
+    for (std::size_t k = 0; k < t.size(); k += 9) {
+      ascii << " facet normal 0 0 0\n  outer loop\n";
+      for (int v = 0; v < 3; ++v) ascii << "   vertex " << t[k + 3 * v] << " " << t[k + 3 * v + 1] << " " << t[k + 3 * v + 2] << "\n";
+      ascii << "  endloop\n endfacet\n";
+    }
+    ascii << "endsolid wall\n";
+    std::ofstream binary(dir + "/wall_binary.stl", std::ios::binary);
+    binary << std::string(80, ' ');
+    const std::uint32_t count = static_cast<std::uint32_t>(t.size() / 9);
+    binary.write(reinterpret_cast<const char*>(&count), 4);
+    for (std::size_t k = 0; k < t.size(); k += 9) {
+      const float record[12] = {0, 0, 0, float(t[k]), float(t[k + 1]), float(t[k + 2]), float(t[k + 3]), float(t[k + 4]),
+                                float(t[k + 5]), float(t[k + 6]), float(t[k + 7]), float(t[k + 8])};
+      binary.write(reinterpret_cast<const char*>(record), sizeof record);
+      binary.write("\0\0", 2);
+    }
+  }
+  const SurfaceWall a = stlWall(dir + "/wall_ascii.stl"), b = stlWall(dir + "/wall_binary.stl", {}, 2.0);
+  ASSERT_EQ(a.numTriangles(), t.size() / 9);
+  ASSERT_EQ(b.numTriangles(), a.numTriangles());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(a.triangles[k], t[k], 1e-9);
+    EXPECT_NEAR(b.triangles[k], 2.0 * t[k], 1e-8);   // float precision, scaled
+  }
+  std::ofstream(dir + "/wall_bad.stl") << "solid x\n facet normal 0 0 1\n outer loop\n vertex 0 zero 0\n";
+  std::ofstream(dir + "/wall_empty.stl") << "solid x\nendsolid x\n";
+  const auto error = [](const std::string& path) {
+    try {
+      stlWall(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error(dir + "/missing.stl").find("cannot be read"), std::string::npos);
+  EXPECT_NE(error(dir + "/wall_bad.stl").find("'zero' where a vertex coordinate belongs"), std::string::npos);
+  EXPECT_NE(error(dir + "/wall_empty.stl").find("holds no triangle"), std::string::npos);
+}
+
+TEST(SurfaceWalls, TheTriangleIndexGivesEveryContactWithinItsReach) {
+  // Bucketed triangles (indexTriangles): the same nearest point as all the
+  // triangles for every point within the reach of the surface, and no
+  // contact (distance +inf) only where every triangle is further than it.
+  SurfaceWall all;
+  all.shape = SurfaceShape::Triangles;
+  all.triangles = cylinderTriangles();
+  SurfaceWall indexed = all;
+  const double reach = 2e-3;
+  indexTriangles(indexed, reach);
+  ASSERT_TRUE(indexed.index);
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int near = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3 r(0.035 * u(rng), 0.035 * u(rng), 0.025 + 0.03 * u(rng));
+    const SurfaceContact exact = nearestContact(all, r), fast = nearestContact(indexed, r);
+    if (exact.distance <= reach) {
+      ++near;
+      EXPECT_EQ(fast.distance, exact.distance);
+      EXPECT_EQ((fast.normal - exact.normal).norm(), 0.0);
+    } else {
+      EXPECT_GT(fast.distance, reach);
+    }
+  }
+  EXPECT_GT(near, 500);
 }
 
 }  // namespace

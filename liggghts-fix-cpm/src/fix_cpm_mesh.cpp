@@ -25,11 +25,25 @@ FixCpmMesh::FixCpmMesh(const FixCpmOptions& options) : surfaces_(new Surfaces) {
   mesh_.reset(new cpm::PolyMesh(cpm::readOpenFoamPolyMesh(options.meshPath)));
   volume_ = 0.0;
   for (std::size_t c = 0; c < mesh_->numCells(); ++c) volume_ += mesh_->cellVolume(c);
+  const cpm::PolyStencilMesh stencils(*mesh_);
+  const std::vector<double> edges = cpm::polyCellEdges(stencils);
+  smallestCell_ = *std::min_element(edges.begin(), edges.end());
+  // an STL wall's triangles in buckets: a contact reads those within this
+  // reach, which covers a particle (its diameter is at most the smallest
+  // cell, checkParticleSizes) and the boundary check's tolerance
+  double reach = smallestCell_;
+  for (std::size_t f = mesh_->numInternalFaces(); f < mesh_->numFaces(); ++f)
+    reach = std::max(reach, 0.25 * std::sqrt(mesh_->faceArea(f).norm()));
   cpm::WallParameters parameters;   // keyword 'wall all e mu beta0' (the parser refuses one face's)
   parameters.restitution = options.walls[XLO].restitution;
   parameters.friction = options.walls[XLO].friction;
   parameters.tangentialRestitution = options.walls[XLO].tangentialRestitution;
   for (const SurfaceOption& s : options.surfaces) {
+    if (s.type == "stl") {   // two-sided: a particle stays on its centre's side
+      surfaces_->walls.push_back(cpm::stlWall(s.file, parameters));
+      cpm::indexTriangles(surfaces_->walls.back(), reach);
+      continue;
+    }
     cpm::SurfaceWall wall = cpm::primitiveWall(s.type, s.values, true, parameters);
     // the particles' side: that of the cells whose boundary faces lie on the
     // surface (an annulus' inner cylinder has its cells outside); a surface
@@ -50,9 +64,6 @@ FixCpmMesh::FixCpmMesh(const FixCpmOptions& options) : surfaces_(new Surfaces) {
     }
     surfaces_->walls.push_back(wall);
   }
-  const cpm::PolyStencilMesh stencils(*mesh_);
-  const std::vector<double> edges = cpm::polyCellEdges(stencils);
-  smallestCell_ = *std::min_element(edges.begin(), edges.end());
 }
 
 FixCpmMesh::~FixCpmMesh() = default;

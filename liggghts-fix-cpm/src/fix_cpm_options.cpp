@@ -110,8 +110,13 @@ const std::map<std::string, Handler>& handlers() {
       {"mesh", [](ArgReader& r, FixCpmOptions& o) { o.meshPath = r.next("the OpenFOAM polyMesh folder"); }},
       {"surface",
        [](ArgReader& r, FixCpmOptions& o) {
-         r.choice("kind of surface", {"primitive"});
          SurfaceOption s;
+         if (r.choice("kind of surface", {"primitive", "stl"}) == "stl") {
+           s.type = "stl";
+           s.file = r.next("the STL file");
+           o.surfaces.push_back(s);
+           return;
+         }
          s.type = r.choice("primitive", cpm::primitiveWallNames());
          const bool cylinder = s.type.find("cylinder") != std::string::npos;
          if (cylinder) {

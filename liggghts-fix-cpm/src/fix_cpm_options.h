@@ -30,8 +30,9 @@ enum WallFace { XLO = 0, XHI, YLO, YHI, ZLO, ZHI, NUM_WALL_FACES };
 // A wall of any shape on a general mesh (keyword `surface`): one of
 // LIGGGHTS' primitive walls, with its values as fix wall/gran takes them.
 struct SurfaceOption {
-  std::string type;             // xplane .. zplane, xcylinder .. zcylinder
+  std::string type;             // xplane .. zplane, xcylinder .. zcylinder, or stl
   std::vector<double> values;   // plane: its coordinate; cylinder: radius and the centre's two coordinates
+  std::string file;             // stl: the STL file (as fix mesh/surface reads it)
 };
 
 struct FixCpmOptions {

@@ -319,7 +319,12 @@ TEST(FixCpmOptions, MeshAndSurfacesInPlaceOfCells) {
             std::string::npos);
   EXPECT_NE(errorOf("mesh M surface primitive zplane").find("keyword 'surface' is missing its value (the plane's coordinate)"),
             std::string::npos);
-  EXPECT_NE(errorOf("mesh M surface stl x.stl").find("unknown kind of surface 'stl' (valid: primitive)"), std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface cad x.stl").find("unknown kind of surface 'cad' (valid: primitive, stl)"), std::string::npos);
+  const FixCpmOptions stl = parseFixCpmOptions(words("mesh M surface stl ../DEM/walls.stl surface primitive zplane 0"));
+  ASSERT_EQ(stl.surfaces.size(), 2u);
+  EXPECT_EQ(stl.surfaces[0].type, "stl");
+  EXPECT_EQ(stl.surfaces[0].file, "../DEM/walls.stl");
+  EXPECT_NE(errorOf("mesh M surface stl").find("keyword 'surface' is missing its value (the STL file)"), std::string::npos);
   EXPECT_NE(errorOf("mesh").find("keyword 'mesh' is missing its value"), std::string::npos);
   EXPECT_NE(errorOf("mesh M wall zlo 0.9 0.3 0").find("with 'mesh' the walls are the surfaces"), std::string::npos);
   EXPECT_EQ(errorOf("mesh M wall all 0.9 0.3 0"), "");

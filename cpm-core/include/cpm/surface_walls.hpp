@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,9 +44,20 @@ struct SurfaceWall {
   // Triangles: 9 coordinates per triangle. Either side of a triangle is a
   // particle side: a particle is kept on the side its centre is on.
   std::vector<double> triangles;
+  // Triangles, optional (indexTriangles): buckets of the triangles near each
+  // part of space, so that a contact reads a few of them, not all.
+  std::shared_ptr<const struct TriangleIndex> index;
 
   std::size_t numTriangles() const { return triangles.size() / 9; }
 };
+
+// Buckets wall's triangles (a lattice over their box, grown by `reach`, each
+// bucket listing the triangles within `reach` of it), so that nearestContact
+// reads only a point's bucket: exact for a point within reach of the
+// surface, and distance +infinity (no contact) for a point further from
+// every triangle. reach must be at least the largest particle radius and
+// any distance a caller compares (the reachable band, a face's tolerance).
+void indexTriangles(SurfaceWall& wall, double reach);
 
 // LIGGGHTS' primitive walls: "xplane"/"yplane"/"zplane" with {position}
 // (particles on the side of `particlesAbove`), "xcylinder"/"ycylinder"/
@@ -53,6 +65,11 @@ struct SurfaceWall {
 // Throws std::invalid_argument naming the primitive or the value that is wrong.
 SurfaceWall primitiveWall(const std::string& type, const std::vector<double>& values, bool particlesAbove = true,
                           const WallParameters& parameters = {});
+// A wall of the triangles of an STL file (ASCII or binary, as fix
+// mesh/surface reads it), scaled by `scale` (LIGGGHTS' `scale` keyword).
+// Throws std::runtime_error naming the file and what is wrong (missing,
+// no triangle, cut short, a word where a number belongs).
+SurfaceWall stlWall(const std::string& path, const WallParameters& parameters = {}, double scale = 1.0);
 // The primitive names primitiveWall() takes.
 const std::vector<std::string>& primitiveWallNames();
 
