@@ -216,6 +216,16 @@ double PolyMesh::outsideDistance(std::size_t c, const double* p, std::int64_t* w
   return worst;
 }
 
+void PolyMesh::cellBounds(std::size_t c, Vec3& lo, Vec3& hi) const {
+  lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (const std::int64_t* f = cellFacesBegin(c); f != cellFacesEnd(c); ++f)
+    for (const std::int64_t* i = facePointsBegin(static_cast<std::size_t>(*f)); i != facePointsEnd(static_cast<std::size_t>(*f)); ++i) {
+      lo = lo.cwiseMin(point(static_cast<std::size_t>(*i)));
+      hi = hi.cwiseMax(point(static_cast<std::size_t>(*i)));
+    }
+}
+
 bool PolyMesh::contains(std::size_t c, const double* p) const {
   if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) return false;
   return outsideDistance(c, p, nullptr) <= kRelativeTolerance * cellSize_[c];

@@ -529,23 +529,6 @@ std::vector<double> stencilVolumes(const PolyStencilMesh& stencils, const std::v
                                    int wallSamplesPerAxis) {
   if (wallSamplesPerAxis < 1) throw std::invalid_argument("cpm: stencilVolumes needs at least 1 sample per axis");
   const PolyMesh& mesh = stencils.mesh();
-  const auto inReach = [&](const Vec3& p) {
-    for (const SurfaceWall& wall : walls)
-      if (wall.parameters.enabled && nearestContact(wall, p).distance < reach) return false;
-    return true;
-  };
-  // Clear of the walls where every vertex is (exact for planes and
-  // cylinders, as in reachableFractions; a triangle wall is sampled).
-  const bool triangles = std::any_of(walls.begin(), walls.end(), [](const SurfaceWall& w) {
-    return w.parameters.enabled && w.shape == SurfaceShape::Triangles;
-  });
-  const auto clear = [&](std::size_t c) {
-    if (triangles) return false;
-    for (const std::int64_t* f = mesh.cellFacesBegin(c); f != mesh.cellFacesEnd(c); ++f)
-      for (const std::int64_t* i = mesh.facePointsBegin(*f); i != mesh.facePointsEnd(*f); ++i)
-        if (!inReach(mesh.point(static_cast<std::size_t>(*i)))) return false;
-    return true;
-  };
   std::vector<double> volume(mesh.numCells(), 0.0);
   std::vector<std::pair<Vec3, double>> samples;   // position and weight, of one cell
   PolyStencil s;
@@ -553,7 +536,7 @@ std::vector<double> stencilVolumes(const PolyStencilMesh& stencils, const std::v
   for (std::size_t c = 0; c < mesh.numCells(); ++c) {
     samples.clear();
     double sum = 0.0;
-    if (stencils.isHexahedron(c) && clear(c)) {
+    if (stencils.isHexahedron(c) && cellClearOfWalls(mesh, walls, c, reach)) {
       // 2-point Gauss on each eighth of the cell's trilinear map, |det J| weights
       const std::array<std::int64_t, 8> points = stencils.hexPoints(c);
       std::array<Vec3, 8> corner;
@@ -574,12 +557,8 @@ std::vector<double> stencilVolumes(const PolyStencilMesh& stencils, const std::v
       for (auto& sample : samples) sample.second *= mesh.cellVolume(c) / sum;   // the mesh's own V_c
     } else {
       // a lattice over the bounding box: the points in the cell, those in reach
-      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-      for (const std::int64_t* f = mesh.cellFacesBegin(c); f != mesh.cellFacesEnd(c); ++f)
-        for (const std::int64_t* i = mesh.facePointsBegin(*f); i != mesh.facePointsEnd(*f); ++i) {
-          lo = lo.cwiseMin(mesh.point(static_cast<std::size_t>(*i)));
-          hi = hi.cwiseMax(mesh.point(static_cast<std::size_t>(*i)));
-        }
+      Vec3 lo, hi;
+      mesh.cellBounds(c, lo, hi);
       std::size_t inside = 0;
       const int n = wallSamplesPerAxis;
       const Vec3 spacing = (hi - lo) / n;

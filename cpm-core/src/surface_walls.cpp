@@ -243,29 +243,30 @@ std::size_t applySurfaceWalls(const std::vector<SurfaceWall>& walls, const Parti
   return impacts;
 }
 
+bool clearOfWalls(const std::vector<SurfaceWall>& walls, const Vec3& p, double reach) {
+  for (const SurfaceWall& wall : walls)
+    if (wall.parameters.enabled && nearestContact(wall, p).distance < reach) return false;
+  return true;
+}
+
+bool cellClearOfWalls(const PolyMesh& mesh, const std::vector<SurfaceWall>& walls, std::size_t c, double reach) {
+  for (const SurfaceWall& w : walls)
+    if (w.parameters.enabled && w.shape == SurfaceShape::Triangles) return false;
+  for (const std::int64_t* f = mesh.cellFacesBegin(c); f != mesh.cellFacesEnd(c); ++f)
+    for (const std::int64_t* i = mesh.facePointsBegin(*f); i != mesh.facePointsEnd(*f); ++i)
+      if (!clearOfWalls(walls, mesh.point(static_cast<std::size_t>(*i)), reach)) return false;
+  return true;
+}
+
 std::vector<double> reachableFractions(const PolyMesh& mesh, const std::vector<SurfaceWall>& walls, double reach,
                                        int samplesPerAxis) {
   if (samplesPerAxis < 1) throw std::invalid_argument("cpm: reachableFractions needs at least 1 sample per axis");
-  const auto reachable = [&](const Vec3& p) {
-    for (const SurfaceWall& wall : walls)
-      if (wall.parameters.enabled && nearestContact(wall, p).distance < reach) return false;
-    return true;
-  };
-  const bool vertexTestExact = std::none_of(walls.begin(), walls.end(), [](const SurfaceWall& w) {
-    return w.parameters.enabled && w.shape == SurfaceShape::Triangles;
-  });
+  const auto reachable = [&](const Vec3& p) { return clearOfWalls(walls, p, reach); };
   std::vector<double> fraction(mesh.numCells(), 1.0);
   for (std::size_t c = 0; c < mesh.numCells(); ++c) {
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    bool allVerticesReachable = true;
-    for (const std::int64_t* f = mesh.cellFacesBegin(c); f != mesh.cellFacesEnd(c); ++f)
-      for (const std::int64_t* i = mesh.facePointsBegin(*f); i != mesh.facePointsEnd(*f); ++i) {
-        const Vec3 x = mesh.point(static_cast<std::size_t>(*i));
-        lo = lo.cwiseMin(x);
-        hi = hi.cwiseMax(x);
-        if (allVerticesReachable && !reachable(x)) allVerticesReachable = false;
-      }
-    if (allVerticesReachable && vertexTestExact) continue;   // f = 1
+    if (cellClearOfWalls(mesh, walls, c, reach)) continue;   // f = 1
+    Vec3 lo, hi;
+    mesh.cellBounds(c, lo, hi);
     std::size_t inside = 0, inReach = 0;
     for (int k = 0; k < samplesPerAxis; ++k)
       for (int j = 0; j < samplesPerAxis; ++j)

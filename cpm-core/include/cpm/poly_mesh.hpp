@@ -85,6 +85,8 @@ class PolyMesh final : public CellLocator {
   const std::int64_t* facePointsBegin(std::size_t f) const { return data_.facePoints.data() + data_.faceStart[f]; }
   const std::int64_t* facePointsEnd(std::size_t f) const { return data_.facePoints.data() + data_.faceStart[f + 1]; }
   Vec3 point(std::size_t i) const { return Eigen::Map<const Vec3>(data_.points.data() + 3 * i); }
+  // The bounding box of cell c's points.
+  void cellBounds(std::size_t c, Vec3& lo, Vec3& hi) const;
   // The mesh's bounding box.
   const Vec3& lo() const { return lo_; }
   const Vec3& hi() const { return hi_; }

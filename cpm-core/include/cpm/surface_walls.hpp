@@ -104,6 +104,14 @@ std::size_t applySurfaceWalls(const std::vector<SurfaceWall>& walls, const Parti
 // contains (PolyMesh::contains), the fraction of those that are reachable.
 // A cell with no reachable sample has f = 0 (one that none of the samples
 // fall in keeps 1).
+// p is at least `reach` from every enabled wall (a particle centre of that
+// radius can be there).
+bool clearOfWalls(const std::vector<SurfaceWall>& walls, const Vec3& p, double reach);
+// Every vertex of cell c is clear of the walls, and so the whole cell is:
+// exact for planes and cylinders; with an enabled triangle wall never true
+// (its reachable set is not convex: such a cell is sampled).
+bool cellClearOfWalls(const PolyMesh& mesh, const std::vector<SurfaceWall>& walls, std::size_t c, double reach);
+
 std::vector<double> reachableFractions(const PolyMesh& mesh, const std::vector<SurfaceWall>& walls, double reach,
                                        int samplesPerAxis = 24);
 
