@@ -330,6 +330,8 @@ if(TARGET cpmCouplingCheck)
     -var e1 packing -var e2 implicit)
   cpm_mesh_error_test(mesh_unknown_primitive 1 "unknown primitive 'zcone'" -var side zcone)
   cpm_mesh_error_test(mesh_two_ranks 2 "keyword 'mesh' runs on 1 rank so far")
+  cpm_mesh_error_test(mesh_stl_missing 1 "ERROR: fix cpm: keyword 'mesh': STL file CFD/missing.stl cannot be read"
+    -var side_kind stl -var side CFD/missing.stl)
 endif()
 
 # ---- coupled gas-particle runs: cpmFoam (issue 5) --------------------------

@@ -327,5 +327,17 @@ TEST(FixCpmOptions, MeshAndSurfacesInPlaceOfCells) {
   EXPECT_NE(errorOf("mesh M surface stl").find("keyword 'surface' is missing its value (the STL file)"), std::string::npos);
   EXPECT_NE(errorOf("mesh").find("keyword 'mesh' is missing its value"), std::string::npos);
   EXPECT_NE(errorOf("mesh M wall zlo 0.9 0.3 0").find("with 'mesh' the walls are the surfaces"), std::string::npos);
+  // given twice, wrong type, missing values
+  EXPECT_NE(errorOf("mesh A mesh B").find("keyword 'mesh' is given twice"), std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface primitive zcylinder abc 0 0").find("keyword 'surface' expects a number for the cylinder's radius, got 'abc'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface primitive zplane nan").find("keyword 'surface' expects a number for the plane's coordinate, got 'nan'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface primitive zcylinder 0.01 0").find("keyword 'surface' is missing its value (the axis' second coordinate)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface").find("keyword 'surface' is missing its value (kind of surface)"), std::string::npos);
+  EXPECT_NE(errorOf("mesh M surface primitive").find("keyword 'surface' is missing its value (primitive)"), std::string::npos);
+  // each 'surface' adds one wall: twice is two walls
+  EXPECT_EQ(parseFixCpmOptions(words("mesh M surface primitive zplane 0 surface primitive zplane 0")).surfaces.size(), 2u);
   EXPECT_EQ(errorOf("mesh M wall all 0.9 0.3 0"), "");
 }
