@@ -137,6 +137,16 @@ void FixCPM::printHaloTraffic() const
   if (logfile) fputs(msg, logfile);
 }
 
+// The step's counts (updateGlobalOutput's) into the run's totals.
+void FixCPM::addStepToSafeguards()
+{
+  safeguards_.steps += 1;
+  safeguards_.particleSteps += double(atom->natoms);
+  safeguards_.limitedCorrections += limitedCorrections_;
+  safeguards_.limitedFaces += viscousLimitedFaces_;
+  safeguards_.cappedCells += viscousCappedCells_;
+}
+
 void FixCPM::printSafeguards() const
 {
   if (comm->me != 0 || safeguards_.steps == 0) return;
@@ -426,11 +436,7 @@ void FixCPM::final_integrate()
   lap(COLLISIONS_WALLS, t);
   updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_,
                      stepper_->viscousLimitedFaces(), stepper_->viscousCappedCells());
-  safeguards_.steps += 1;
-  safeguards_.particleSteps += double(atom->natoms);
-  safeguards_.limitedCorrections += limitedCorrections_;
-  safeguards_.limitedFaces += viscousLimitedFaces_;
-  safeguards_.cappedCells += viscousCappedCells_;
+  addStepToSafeguards();
   writeCellFieldsIfDue();
 }
 

@@ -105,6 +105,7 @@ class FixCPM : public Fix {
     long steps = 0;
     double particleSteps = 0.0, limitedCorrections = 0.0, limitedFaces = 0.0, cappedCells = 0.0;
   } safeguards_;
+  void addStepToSafeguards();
 
   bigint atomsPresent_ = 0, lostAtoms_ = 0;   // reportLostAtoms()
   bool firstStepOfRun_ = false;                // checkStepMovesLessThanACell()

@@ -111,8 +111,5 @@ void FixCPM::finalIntegrateOnMesh()
   lap(COLLISIONS_WALLS, t);
   updateGlobalOutput(report.limitedCorrections, report.wallCollisions + stepWallCollisions_, 0,
                      report.viscousCappedCells);
-  safeguards_.steps += 1;
-  safeguards_.particleSteps += double(atom->natoms);
-  safeguards_.limitedCorrections += limitedCorrections_;
-  safeguards_.cappedCells += viscousCappedCells_;
+  addStepToSafeguards();   // no stick limit on a mesh: its face count is 0
 }
